@@ -1,0 +1,12 @@
+# Modules in dependency order: a module may link only modules above it.
+add_subdirectory(core)
+add_subdirectory(config)
+add_subdirectory(particles)
+add_subdirectory(motion)
+add_subdirectory(neighbor)
+add_subdirectory(parallel)
+add_subdirectory(mps)
+add_subdirectory(ppe)
+add_subdirectory(probes)
+add_subdirectory(solver)
+add_subdirectory(app)

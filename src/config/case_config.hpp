@@ -1,0 +1,93 @@
+#pragma once
+// CaseConfig: everything a run needs from its case file and command line, read once at start-up,
+// validated, and then passed around as `const CaseConfig &` (never changed, never global).
+// Units are SI; angles are stored in radians (the case file gives degrees).
+#include "core/model_choices.hpp"
+#include "core/vec3.hpp"
+
+#include <petscsys.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+enum class Dof { Surge = 0, Sway, Heave, Roll, Pitch, Yaw };
+constexpr int kDofCount = 6;
+const char *dofName(Dof dof);
+
+/// One prescribed degree of freedom: value(t) = amplitude * sin(omega * t + phase).
+struct DofMotion {
+  double amplitude = 0.0; ///< m for surge/sway/heave, rad for roll/pitch/yaw
+  double omega = 0.0;     ///< rad/s
+  double phase = 0.0;     ///< rad
+};
+
+struct MotionConfig {
+  std::array<DofMotion, kDofCount> dof{};
+  Vec3 center; ///< rotation centre, tank frame
+  bool translates() const;
+  bool rotates() const;
+};
+
+struct Probe {
+  std::string name;
+  Vec3 position; ///< tank frame
+};
+
+struct MpsParameters {
+  double re_gradient = 2.1;   ///< l0; number density, gradient, divergence, F (paper sec. 2.2)
+  double re_laplacian = 4.01; ///< l0; Laplacian (paper sec. 2.2)
+  double gamma = 0.01;        ///< mixed-source blending, paper eq. 8
+  double surface_low = 0.8;   ///< n/n0 below which a particle is surface (paper sec. 2.5)
+  double surface_high = 0.97; ///< n/n0 at or above which a particle is interior
+  double surface_asymmetry = 0.9; ///< |F| threshold as a fraction of |F|0, paper eq. 11
+  GradientForm gradient_form = GradientForm::Conservative; ///< mps.gradient: conservative | minimum
+  double collision_distance = 0.5;    ///< l0; collision model (Lee et al. 2011); 0 = off
+  double collision_restitution = 0.2;
+  bool clamp_negative_pressure = true; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)
+};
+
+struct CaseConfig {
+  std::string case_file; ///< path as given
+  std::string case_name; ///< file name without folder and extension
+
+  Vec3 tank_size;        ///< length (x), width (y), height (z)
+  Vec3 fluid_lo, fluid_hi; ///< initial block of fluid, tank frame
+  double density = 1000.0;
+  double viscosity = 1.0e-6; ///< kinematic
+  double gravity = 9.81;
+
+  double spacing = 0.0; ///< l0
+  double skin = 0.5;    ///< l0
+
+  double time_end = 0.0;
+  double dt = 0.0;
+
+  MotionConfig motion;
+  std::vector<Probe> probes;
+
+  std::string output_dir;
+  double output_every = 0.0;
+  double probe_every = 0.0;
+  double probe_radius = 2.1; ///< l0
+  int progress_every = 0;    ///< steps; 0: about 100 lines per run
+
+  MpsParameters mps;
+
+  long stepCount() const;
+};
+
+/// Reads and validates the case from the options database (the case file already inserted).
+/// Throws ConfigError with a one-line message naming the key and the problem.
+CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options = nullptr);
+
+/// Throws ConfigError for the first command-line or case option that lies in a case section
+/// (tank_, fluid_, ...) but is no known key: a misspelling is an error, not ignored.
+void rejectUnknownCaseOptions(PetscOptions options = nullptr);
+
+/// The resolved configuration as YAML (every value, defaults included), for the output folder.
+std::string toYaml(const CaseConfig &config);
+
+} // namespace mps

@@ -1,0 +1,38 @@
+#pragma once
+// Error types. The rule (ARCHITECTURE.md, "Errors"):
+//  - a condition every rank sees the same way (bad case file, missing file, diverged solver,
+//    a NaN found by the per-step reduction) throws a subclass of mps::Error on every rank;
+//    main() catches it, rank 0 prints one line, every rank exits with status 1;
+//  - a condition only one rank sees calls mps::abortAll(), which prints and MPI_Aborts.
+#include <stdexcept>
+#include <string>
+
+namespace mps {
+
+class Error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A case file or command-line value that is malformed, missing, unknown or out of range.
+class ConfigError : public Error {
+public:
+  using Error::Error;
+};
+
+/// The simulation broke down: a diverged pressure solve, a NaN, a particle outside the domain.
+class SimulationError : public Error {
+public:
+  using Error::Error;
+};
+
+/// A PETSc call returned an error code.
+class PetscFailure : public Error {
+public:
+  using Error::Error;
+};
+
+/// Rank-local fatal error: print `message` prefixed with the rank and abort all ranks.
+[[noreturn]] void abortAll(const std::string &message);
+
+} // namespace mps

@@ -1,0 +1,126 @@
+#include "mps/mps_operators.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form)
+    : m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
+      m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
+      m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
+
+double MpsOperators::numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
+  double n = 0.0;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) n += m_wg(norm(x[narrow.index[k]] - x[i]));
+  return n;
+}
+
+Vec3 MpsOperators::asymmetry(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
+  Vec3 f;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const Vec3 rji = x[i] - x[narrow.index[k]];
+    const double r = norm(rji);
+    if (r > 0) f += (m_wg(r) / r) * rji;
+  }
+  return (kDimension / m_reference.n0_gradient) * f;
+}
+
+double MpsOperators::divergence(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &narrow,
+                                std::size_t i) const {
+  double div = 0.0;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    const Vec3 rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 > 0) div += dot(u[j] - u[i], rij) / r2 * m_wg(std::sqrt(r2));
+  }
+  return kDimension / m_reference.n0_gradient * div;
+}
+
+Vec3 MpsOperators::laplacian(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &wide,
+                             std::size_t i) const {
+  Vec3 lap;
+  for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
+    const std::size_t j = wide.index[k];
+    lap += m_wl(norm(x[j] - x[i])) * (u[j] - u[i]);
+  }
+  return m_laplacian_scale * lap;
+}
+
+double MpsOperators::laplacian(const std::vector<Vec3> &x, const std::vector<double> &phi, const NeighborRows &wide,
+                               std::size_t i) const {
+  double lap = 0.0;
+  for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
+    const std::size_t j = wide.index[k];
+    lap += m_wl(norm(x[j] - x[i])) * (phi[j] - phi[i]);
+  }
+  return m_laplacian_scale * lap;
+}
+
+Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vector<double> &p,
+                                    const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
+                                    const Vec3 &dummy_gradient) const {
+  auto pressureOf = [&](std::size_t j, const Vec3 &rij) {
+    return kind[j] == ParticleKind::Dummy ? std::max(0.0, p[i] + dot(dummy_gradient, rij)) : p[j];
+  };
+  double base = p[i]; // eq. (5): P_i + P_j; Koshizuka's form: P_j - min_j P_j
+  if (m_gradient_form == GradientForm::Minimum)
+    for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+      const std::size_t j = narrow.index[k];
+      base = std::min(base, pressureOf(j, x[j] - x[i]));
+    }
+  const double sign = m_gradient_form == GradientForm::Minimum ? -1.0 : 1.0;
+  Vec3 grad;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    const Vec3 rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 <= 0) continue;
+    grad += ((pressureOf(j, rij) + sign * base) / r2 * m_wg(std::sqrt(r2))) * rij;
+  }
+  return (kDimension / m_reference.n0_gradient) * grad;
+}
+
+} // namespace mps
+
+namespace mps {
+
+double MpsOperators::dummyLaplacian(const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                                    const NeighborRows &wide, std::size_t i, const Vec3 &dummy_gradient) const {
+  double lap = 0.0;
+  for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
+    const std::size_t j = wide.index[k];
+    if (kind[j] != ParticleKind::Dummy) continue;
+    const Vec3 rij = x[j] - x[i];
+    lap += m_wl(norm(rij)) * dot(dummy_gradient, rij);
+  }
+  return m_laplacian_scale * lap;
+}
+
+} // namespace mps
+
+namespace mps {
+
+int MpsOperators::collisionChange(const std::vector<Vec3> &x, const std::vector<Vec3> &u,
+                                  const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
+                                  const CollisionModel &model, Vec3 &change) const {
+  int pairs = 0;
+  const double d2 = model.distance * model.distance;
+  change = Vec3{};
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    const Vec3 rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 >= d2 || r2 <= 0) continue;
+    const Vec3 normal = (1.0 / std::sqrt(r2)) * rij;
+    const double approach = dot(u[i] - u[j], normal); // > 0: closing in
+    if (approach <= 0) continue;
+    // equal masses share the exchange; a wall or dummy is fixed and takes none of it
+    const double share = kind[j] == ParticleKind::Fluid ? 0.5 : 1.0;
+    change -= (share * (1.0 + model.restitution) * approach) * normal;
+    ++pairs;
+  }
+  return pairs;
+}
+
+} // namespace mps

@@ -1,0 +1,85 @@
+#pragma once
+// MpsOperators: the particle interaction models of Yang, Tang & Wan, section 2, in 3D (D = 3).
+// Each method evaluates one operator for one owned particle i over one neighbour row, reading
+// positions and fields of owned and ghost particles alike; the drivers that loop over all
+// particles live with the caller (TimeStepper) or in free functions below. No MPI, no PETSc.
+#include "core/model_choices.hpp"
+#include "core/vec3.hpp"
+#include "mps/kernel_weight.hpp"
+#include "mps/reference_density.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particle_set.hpp"
+
+#include <vector>
+
+namespace mps {
+
+/// Collision model (Lee et al. 2011, cited by Yang, Tang & Wan for eq. 8): two particles
+/// closer than `distance` that approach each other exchange the normal part of their relative
+/// velocity with restitution coefficient `restitution`. Without it nothing keeps two
+/// free-surface particles (P = 0) apart, and an overlapping pair gives the 1/r terms of
+/// eqs. (5) and the divergence unbounded values.
+struct CollisionModel {
+  double distance = 0.0;    ///< m
+  double restitution = 0.2; ///< 0: perfectly plastic, 1: elastic
+};
+
+class MpsOperators {
+public:
+  static constexpr double kDimension = 3.0;
+
+  /// \param re_gradient, re_laplacian support radii in metres
+  MpsOperators(double spacing, double re_gradient, double re_laplacian,
+               GradientForm gradient_form = GradientForm::Conservative);
+
+  const ReferenceDensity &reference() const { return m_reference; }
+  const KernelWeight &gradientWeight() const { return m_wg; }
+  const KernelWeight &laplacianWeight() const { return m_wl; }
+
+  /// <n>_i = sum_j W(|r_j - r_i|), eq. (4), over the narrow row.
+  double numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const;
+
+  /// <F>_i = D/n0 sum_j (r_i - r_j)/|r_ij| W(r_ij), eq. (10), over the narrow row.
+  Vec3 asymmetry(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const;
+
+  /// <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij) (the MPS divergence model).
+  double divergence(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &narrow,
+                    std::size_t i) const;
+
+  /// <lap u>_i = 2D/(n0 lambda) sum_j (u_j - u_i) W(r_ij), eq. (6), over the wide row.
+  Vec3 laplacian(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &wide,
+                 std::size_t i) const;
+  double laplacian(const std::vector<Vec3> &x, const std::vector<double> &phi, const NeighborRows &wide,
+                   std::size_t i) const;
+
+  /// The coefficient of (phi_j - phi_i) in eq. (6): 2D/(n0 lambda) W(r).
+  double laplacianCoefficient(double r) const { return m_laplacian_scale * m_wl(r); }
+
+  /// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij), eq. (5), over the narrow
+  /// row. Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
+  /// particle i along the expected pressure gradient, P_j = P_i + G_i . (r_j - r_i), with
+  /// G_i = rho f_i (f_i the body force per unit mass): the quasi-static balance grad P = rho f,
+  /// and never below zero (a dummy above the free surface carries no suction).
+  Vec3 pressureGradient(const std::vector<Vec3> &x, const std::vector<double> &p,
+                        const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
+                        const Vec3 &dummy_gradient) const;
+
+  /// The dummy neighbours' share of eq. (6) for P with the same extrapolation,
+  /// 2D/(n0 lambda) sum_{j dummy} W(r_ij) G_i . (r_j - r_i): a known term, moved to the PPE's
+  /// right-hand side so that the matrix stays symmetric.
+  double dummyLaplacian(const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind, const NeighborRows &wide,
+                        std::size_t i, const Vec3 &dummy_gradient) const;
+
+  /// Velocity change of fluid particle i from the collision model over its narrow row;
+  /// returns the number of colliding pairs. Walls and dummies count as fixed and heavy.
+  int collisionChange(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const std::vector<ParticleKind> &kind,
+                      const NeighborRows &narrow, std::size_t i, const CollisionModel &model, Vec3 &change) const;
+
+private:
+  GradientForm m_gradient_form;
+  KernelWeight m_wg, m_wl;
+  ReferenceDensity m_reference;
+  double m_laplacian_scale;
+};
+
+} // namespace mps

@@ -1,0 +1,2 @@
+add_library(mps_neighbor neighbor_list.cpp)
+target_link_libraries(mps_neighbor PUBLIC mps_core mps_particles)

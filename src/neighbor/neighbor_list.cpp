@@ -1,0 +1,105 @@
+#include "neighbor/neighbor_list.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace mps {
+
+namespace {
+
+/// Uniform bins over the bounding box of the positions; particles sorted by bin.
+class CellBins {
+public:
+  CellBins(const std::vector<Vec3> &positions, double cell_size) : m_size(cell_size) {
+    Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec3 hi = -lo;
+    for (const Vec3 &p : positions)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], p[d]);
+        hi[d] = std::max(hi[d], p[d]);
+      }
+    m_lo = lo;
+    std::size_t cells = 1;
+    for (int d = 0; d < 3; ++d) {
+      m_dims[d] = positions.empty() ? 1 : std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / m_size)) + 1);
+      cells *= static_cast<std::size_t>(m_dims[d]);
+    }
+    if (cells > 4 * positions.size() + 1000000) throw std::runtime_error("CellBins: particle cloud far too spread out");
+    m_start.assign(cells + 1, 0);
+    m_cell_of.resize(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      m_cell_of[i] = flat(cellOf(positions[i]));
+      ++m_start[m_cell_of[i] + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) m_start[c + 1] += m_start[c];
+    m_sorted.resize(positions.size());
+    std::vector<std::int64_t> fill(m_start.begin(), m_start.end() - 1);
+    for (std::size_t i = 0; i < positions.size(); ++i) m_sorted[fill[m_cell_of[i]]++] = static_cast<std::int32_t>(i);
+  }
+
+  std::array<int, 3> cellOf(const Vec3 &p) const {
+    std::array<int, 3> c{};
+    for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<int>(std::floor((p[d] - m_lo[d]) / m_size)), 0, m_dims[d] - 1);
+    return c;
+  }
+  std::size_t flat(const std::array<int, 3> &c) const {
+    return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
+  }
+
+  /// Calls visit(j) for every particle in the 27 cells around cell c.
+  template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = c[2] + dz;
+      if (z < 0 || z >= m_dims[2]) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = c[1] + dy;
+        if (y < 0 || y >= m_dims[1]) continue;
+        const int x0 = std::max(0, c[0] - 1), x1 = std::min(m_dims[0] - 1, c[0] + 1);
+        const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
+        for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s]);
+      }
+    }
+  }
+
+private:
+  double m_size;
+  Vec3 m_lo;
+  std::array<int, 3> m_dims{};
+  std::vector<std::int64_t> m_start;
+  std::vector<std::size_t> m_cell_of;
+  std::vector<std::int32_t> m_sorted;
+};
+
+} // namespace
+
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out) {
+  if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
+  const CellBins bins(positions, wide_radius);
+  const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
+  NeighborRows &wide = out.wide, &narrow = out.narrow;
+  wide.offset.assign(1, 0);
+  narrow.offset.assign(1, 0);
+  wide.index.clear();
+  narrow.index.clear();
+  for (std::size_t i = 0; i < owned_count; ++i) {
+    if (!needs_row || needs_row(i)) {
+      const Vec3 &pi = positions[i];
+      bins.forEachNear(bins.cellOf(pi), [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) == i) return;
+        const double r2 = norm2(positions[j] - pi);
+        if (r2 >= wide2) return;
+        wide.index.push_back(j);
+        if (r2 < narrow2) narrow.index.push_back(j);
+      });
+    }
+    wide.offset.push_back(static_cast<std::int64_t>(wide.index.size()));
+    narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
+  }
+}
+
+} // namespace mps

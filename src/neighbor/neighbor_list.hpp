@@ -1,0 +1,39 @@
+#pragma once
+// NeighborList: for every owned particle, the particles (owned or ghost) within a radius, in
+// compressed-row form. Built by a cell-linked list (cells of the largest radius) over all
+// positions held by the rank; rows exist for owned particles only.
+//
+// One build gives two lists: `wide` within the Laplacian radius and `narrow` (a subset) within
+// the gradient radius, so the two MPS support radii share one binning. Rows of particles for
+// which `needs_row` is false (dummies) are left empty. Call after the ghost positions are
+// gathered; the lists stay valid as long as the positions they were built from.
+#include "core/vec3.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace mps {
+
+/// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).
+struct NeighborRows {
+  std::vector<std::int64_t> offset{0};
+  std::vector<std::int32_t> index;
+
+  std::size_t rowCount() const { return offset.size() - 1; }
+  std::int64_t begin(std::size_t i) const { return offset[i]; }
+  std::int64_t end(std::size_t i) const { return offset[i + 1]; }
+  std::size_t entryCount() const { return index.size(); }
+};
+
+struct NeighborList {
+  NeighborRows wide;   ///< |r_ij| < wide radius (Laplacian)
+  NeighborRows narrow; ///< |r_ij| < narrow radius (number density, gradient, divergence)
+};
+
+/// Builds both lists for positions[0 .. owned_count) against all of `positions`.
+/// \param needs_row  false for particles that get an empty row (may be empty: all rows)
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out);
+
+} // namespace mps

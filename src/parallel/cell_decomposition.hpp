@@ -1,0 +1,51 @@
+#pragma once
+// CellDecomposition: the spatial domain decomposition. A uniform grid of cells, each at least
+// the halo width (largest support radius plus skin) wide, covers the tank with its wall layers;
+// every cell has one owner rank, and a rank owns exactly the particles inside its cells.
+// Because cells are at least the halo width, every neighbour of an owned particle lies in one
+// of the 27 cells around its own: those cells' particles owned elsewhere are the ghosts.
+//
+// The owner map is computed identically on every rank from the same cell weights (no
+// communication). partitionSlabs() cuts the grid along x into contiguous slabs of equal weight.
+#include "core/vec3.hpp"
+
+#include <array>
+#include <vector>
+
+namespace mps {
+
+class CellDecomposition {
+public:
+  /// \param lo, hi      box covering every particle position
+  /// \param min_width   smallest allowed cell width (halo width)
+  CellDecomposition(const Vec3 &lo, const Vec3 &hi, double min_width, int rank, int size);
+
+  std::size_t cellCount() const { return m_owner.size(); }
+  const std::array<int, 3> &dims() const { return m_dims; }
+  std::size_t cellOf(const Vec3 &p) const; ///< positions outside the box map to the nearest cell
+  int ownerOf(const Vec3 &p) const { return m_owner[cellOf(p)]; }
+  int ownerOfCell(std::size_t cell) const { return m_owner[cell]; }
+  int rank() const { return m_rank; }
+  int size() const { return m_size; }
+  bool contains(const Vec3 &p) const; ///< inside the grid's box
+
+  /// Assigns cells to ranks: slabs along x with equal total weight (cell_weight per cell).
+  void partitionSlabs(const std::vector<double> &cell_weight);
+
+  /// Ranks other than this one that own a cell adjacent to one of this rank's cells (sorted).
+  const std::vector<int> &neighborRanks() const { return m_neighbors; }
+  /// Ranks other than this one owning any of the 27 cells around `cell`, appended to out.
+  void foreignOwnersAround(std::size_t cell, std::vector<int> &out) const;
+
+private:
+  void findNeighborRanks();
+
+  Vec3 m_lo, m_hi;
+  Vec3 m_width;
+  std::array<int, 3> m_dims{};
+  int m_rank, m_size;
+  std::vector<int> m_owner;
+  std::vector<int> m_neighbors;
+};
+
+} // namespace mps

@@ -1,0 +1,86 @@
+#include "parallel/migration_plan.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <climits>
+
+namespace mps {
+
+namespace {
+constexpr int kCountTag = 711;
+constexpr int kDataTag = 712;
+
+int toMpiCount(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(INT_MAX)) abortAll("MigrationPlan: message larger than 2 GB");
+  return static_cast<int>(bytes);
+}
+} // namespace
+
+MigrationPlan::MigrationPlan(const CellDecomposition &decomposition, const Communicator &comm)
+    : m_decomposition(decomposition), m_comm(comm) {}
+
+void MigrationPlan::build(const std::vector<Vec3> &positions, std::size_t owned_count) {
+  m_owned = owned_count;
+  m_neighbors = m_decomposition.neighborRanks();
+  const std::size_t nn = m_neighbors.size();
+  m_leavers.assign(nn, {});
+  m_keep.clear();
+  m_leaving = 0;
+  for (std::size_t i = 0; i < owned_count; ++i) {
+    const int owner = m_decomposition.ownerOf(positions[i]);
+    if (owner == m_comm.rank()) {
+      m_keep.push_back(static_cast<std::int32_t>(i));
+      continue;
+    }
+    const auto it = std::lower_bound(m_neighbors.begin(), m_neighbors.end(), owner);
+    if (it == m_neighbors.end() || *it != owner)
+      abortAll("MigrationPlan::build: particle at local index " + std::to_string(i) + " moved to rank " +
+               std::to_string(owner) + ", which is not a neighbour of rank " + std::to_string(m_comm.rank()) +
+               " (a particle crossed a whole halo cell in one step)");
+    m_leavers[it - m_neighbors.begin()].push_back(static_cast<std::int32_t>(i));
+    ++m_leaving;
+  }
+  std::vector<std::uint64_t> send_count(nn), recv_count(nn);
+  std::vector<MPI_Request> requests(2 * nn);
+  for (std::size_t n = 0; n < nn; ++n) {
+    send_count[n] = m_leavers[n].size();
+    MPI_Irecv(&recv_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[n]);
+    MPI_Isend(&send_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[nn + n]);
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  m_arrive_count.assign(recv_count.begin(), recv_count.end());
+  m_arriving = 0;
+  for (std::size_t c : m_arrive_count) m_arriving += c;
+  m_send_buffers.resize(nn);
+}
+
+void MigrationPlan::exchangeBytes(char *data, std::size_t element_size, std::size_t element_count) const {
+  if (element_count != m_owned)
+    abortAll("MigrationPlan::apply: field has " + std::to_string(element_count) + " entries, expected " +
+             std::to_string(m_owned));
+  const std::size_t nn = m_neighbors.size();
+  m_scratch.resize(m_arriving * element_size);
+  std::vector<MPI_Request> requests(2 * nn);
+  std::size_t offset = 0;
+  for (std::size_t n = 0; n < nn; ++n) {
+    MPI_Irecv(m_scratch.data() + offset, toMpiCount(m_arrive_count[n] * element_size), MPI_BYTE, m_neighbors[n],
+              kDataTag, m_comm.raw(), &requests[n]);
+    offset += m_arrive_count[n] * element_size;
+  }
+  for (std::size_t n = 0; n < nn; ++n) {
+    std::vector<char> &buffer = m_send_buffers[n];
+    buffer.resize(m_leavers[n].size() * element_size);
+    for (std::size_t k = 0; k < m_leavers[n].size(); ++k)
+      std::memcpy(buffer.data() + k * element_size, data + static_cast<std::size_t>(m_leavers[n][k]) * element_size,
+                  element_size);
+    MPI_Isend(buffer.data(), toMpiCount(buffer.size()), MPI_BYTE, m_neighbors[n], kDataTag, m_comm.raw(),
+              &requests[nn + n]);
+  }
+  for (std::size_t k = 0; k < m_keep.size(); ++k)
+    if (static_cast<std::size_t>(m_keep[k]) != k)
+      std::memmove(data + k * element_size, data + static_cast<std::size_t>(m_keep[k]) * element_size, element_size);
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
+} // namespace mps

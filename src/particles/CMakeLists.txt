@@ -1,0 +1,2 @@
+add_library(mps_particles particle_set.cpp)
+target_link_libraries(mps_particles PUBLIC mps_core)

@@ -1,0 +1,37 @@
+#include "probes/probe_recorder.hpp"
+
+#include "core/error.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+namespace mps {
+
+ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm) {
+  bool failed = false;
+  if (comm.isRoot()) {
+    m_file = std::fopen(path.c_str(), "w");
+    failed = m_file == nullptr;
+    if (m_file) {
+      std::fprintf(m_file, "time");
+      for (const Probe &p : probes) std::fprintf(m_file, ",%s", p.name.c_str());
+      std::fprintf(m_file, "\n");
+      std::fflush(m_file);
+    }
+  }
+  if (comm.any(failed)) throw ConfigError("cannot write probe file '" + path + "'");
+}
+
+ProbeRecorder::~ProbeRecorder() {
+  if (m_file) std::fclose(m_file);
+}
+
+void ProbeRecorder::record(double time, const std::vector<double> &pressures) {
+  if (!m_file) return;
+  std::fprintf(m_file, "%.6f", time);
+  for (double p : pressures) std::fprintf(m_file, ",%.3f", p);
+  std::fprintf(m_file, "\n");
+  std::fflush(m_file);
+}
+
+} // namespace mps

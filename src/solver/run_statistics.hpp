@@ -1,0 +1,35 @@
+#pragma once
+// RunStatistics: per-step health figures reduced over all ranks, and their run-long extremes,
+// from which the progress line and summary.json are written.
+#include <cstdint>
+#include <limits>
+
+namespace mps {
+
+/// One step's figures, identical on every rank after StepHealth reduction.
+struct StepFigures {
+  double max_velocity = 0.0;      ///< m/s, fluid
+  double max_displacement = 0.0;  ///< m, fluid, this step
+  double min_density_ratio = 0.0; ///< n*/n0 over fluid particles not on the free surface
+  double max_density_ratio = 0.0; ///< n*/n0 over fluid particles
+  double bad_particle = -1.0;     ///< global id of a particle with a non-finite value, -1 if none
+  double wall_clamps = 0.0;       ///< fluid particles put back inside the tank this step
+  int ksp_iterations = 0;
+  double ksp_residual = 0.0;
+};
+
+struct RunStatistics {
+  long steps = 0;
+  double ksp_iterations_sum = 0.0;
+  int ksp_iterations_max = 0;
+  double max_velocity = 0.0;
+  double max_courant = 0.0;
+  double min_density_ratio = std::numeric_limits<double>::max();
+  double max_density_ratio = 0.0;
+  std::int64_t wall_clamps = 0;
+
+  void add(const StepFigures &step, double courant);
+  double kspIterationsMean() const { return steps > 0 ? ksp_iterations_sum / steps : 0.0; }
+};
+
+} // namespace mps

@@ -1,0 +1,359 @@
+#include "solver/time_stepper.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace mps {
+
+namespace {
+
+/// Work weights of the initial partition: fluid and wall particles carry neighbour loops and
+/// PPE rows; dummies only appear as neighbours.
+double partitionWeight(ParticleKind kind) {
+  switch (kind) {
+  case ParticleKind::Fluid: return 1.0;
+  case ParticleKind::Wall: return 0.5;
+  default: return 0.0;
+  }
+}
+
+std::string at(long step, double time) {
+  std::ostringstream s;
+  s << "step " << step << ", t = " << time << " s";
+  return s.str();
+}
+
+} // namespace
+
+TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
+    : m_config(config), m_comm(comm), m_lattice(config), m_motion(config.motion, config.gravity),
+      m_operators(config.spacing, config.mps.re_gradient * config.spacing, config.mps.re_laplacian * config.spacing,
+                  config.mps.gradient_form),
+      m_surface{config.mps.surface_low, config.mps.surface_high, config.mps.surface_asymmetry},
+      m_collision{config.mps.collision_distance * config.spacing, config.mps.collision_restitution},
+      m_decomposition(m_lattice.boundsLow(), m_lattice.boundsHigh(),
+                      (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
+      m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm), m_pressure(m_comm, m_operators) {
+  createParticles();
+}
+
+void TimeStepper::createParticles() {
+  std::vector<double> weight(m_decomposition.cellCount(), 0.0);
+  m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+    weight[m_decomposition.cellOf(p)] += partitionWeight(kind);
+  });
+  m_decomposition.partitionSlabs(weight);
+  m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
+    if (m_decomposition.ownerOf(p) == m_comm.rank()) m_particles.addOwned(p, kind, id);
+  });
+}
+
+std::int64_t TimeStepper::globalCount(ParticleKind kind) const {
+  return m_comm.sum(static_cast<std::int64_t>(m_particles.countOwned(kind)));
+}
+
+std::int64_t TimeStepper::particlesOutsideTank() const {
+  std::int64_t outside = 0;
+  const auto &x = m_particles.position();
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    bool inside = true;
+    for (int d = 0; d < 3; ++d) inside = inside && x[i][d] >= 0.0 && x[i][d] <= m_config.tank_size[d];
+    outside += inside ? 0 : 1;
+  }
+  return m_comm.sum(outside);
+}
+
+StepFigures TimeStepper::advance() {
+  m_kinematics = m_motion.at(m_time);
+  {
+    ScopedStage stage(m_timers, Stage::Migrate);
+    migrateParticles();
+  }
+  {
+    ScopedStage stage(m_timers, Stage::Halo);
+    exchangeGhosts();
+  }
+  if (m_config.viscosity > 0) { // the viscous Laplacian needs neighbours at r^n
+    ScopedStage stage(m_timers, Stage::Neighbors);
+    findNeighbors();
+  }
+  {
+    ScopedStage stage(m_timers, Stage::Predict);
+    predict(m_kinematics);
+  }
+  {
+    ScopedStage stage(m_timers, Stage::Halo);
+    refreshGhostPrediction();
+  }
+  {
+    ScopedStage stage(m_timers, Stage::Neighbors);
+    findNeighbors();
+  }
+  {
+    ScopedStage stage(m_timers, Stage::Predict);
+    resolveCollisions();
+  }
+  {
+    ScopedStage stage(m_timers, Stage::FreeSurface);
+    detectFreeSurface();
+  }
+  PressureSolveReport solve;
+  {
+    ScopedStage stage(m_timers, Stage::Pressure);
+    try {
+      solve = solvePressure();
+    } catch (const SimulationError &e) {
+      throw SimulationError(at(m_step + 1, m_time + m_config.dt) + ": " + e.what());
+    }
+  }
+  double clamps = 0;
+  {
+    ScopedStage stage(m_timers, Stage::Correct);
+    correct();
+    clamps = enforceWalls();
+  }
+  ++m_step;
+  m_time = m_step * m_config.dt;
+
+  StepFigures figures = reduceFigures(clamps);
+  figures.ksp_iterations = solve.iterations;
+  figures.ksp_residual = solve.residual_norm;
+  if (figures.bad_particle >= 0)
+    throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
+                          " has a non-finite position or velocity");
+  const double limit = 0.5 * m_config.skin * m_config.spacing;
+  if (figures.max_displacement > limit)
+    throw SimulationError(at(m_step, m_time) + ": fluid particle " + describeFastest(figures.max_displacement) +
+                          " moved " + std::to_string(figures.max_displacement / m_config.spacing) +
+                          " l0 in one step, more than half the skin (" + std::to_string(0.5 * m_config.skin) +
+                          " l0); reduce time.dt or raise particles.skin");
+  return figures;
+}
+
+void TimeStepper::migrateParticles() {
+  m_particles.resizeGhosts(0);
+  m_migration.build(m_particles.position(), m_particles.ownedCount());
+  if (m_comm.sum(static_cast<std::int64_t>(m_migration.leavingCount())) == 0) return;
+  m_particles.forEachPersistentField([&](auto &field) { m_migration.apply(field); });
+  m_particles.setOwnedCount(m_migration.ownedAfter());
+}
+
+void TimeStepper::exchangeGhosts() {
+  m_halo.build(m_particles.position(), m_particles.ownedCount());
+  m_particles.resizeGhosts(m_halo.ghostCount());
+  m_halo.gather(m_particles.position());
+  m_halo.gather(m_particles.velocity());
+  m_halo.gather(m_particles.kind());
+  m_halo.gather(m_particles.globalId());
+}
+
+void TimeStepper::findNeighbors() {
+  const auto &kind = m_particles.kind();
+  buildNeighborList(m_particles.position(), m_particles.ownedCount(), m_operators.laplacianWeight().re,
+                    m_operators.gradientWeight().re, [&](std::size_t i) { return kind[i] != ParticleKind::Dummy; },
+                    m_neighbors);
+}
+
+void TimeStepper::predict(const TankKinematics &kinematics) {
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  const std::size_t owned = m_particles.ownedCount();
+  const double dt = m_config.dt, nu = m_config.viscosity;
+  m_start_position.assign(x.begin(), x.begin() + static_cast<long>(owned));
+  m_predicted_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    Vec3 acceleration = m_motion.bodyForce(kinematics, x[i], u[i]);
+    if (nu > 0) acceleration += nu * m_operators.laplacian(x, u, m_neighbors.wide, i); // eq. (6)
+    m_predicted_velocity[i] = u[i] + dt * acceleration;
+  }
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    u[i] = m_predicted_velocity[i];
+    x[i] += dt * u[i];
+  }
+}
+
+void TimeStepper::refreshGhostPrediction() {
+  m_halo.gather(m_particles.position());
+  m_halo.gather(m_particles.velocity());
+}
+
+void TimeStepper::resolveCollisions() {
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  const std::size_t owned = m_particles.ownedCount();
+  m_collision_change.assign(owned, Vec3{});
+  long collisions = 0;
+  for (std::size_t i = 0; i < owned; ++i)
+    if (m_particles.isFluid(i))
+      collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow, i, m_collision,
+                                                m_collision_change[i]);
+  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return;
+  for (std::size_t i = 0; i < owned; ++i) {
+    u[i] += m_collision_change[i];
+    x[i] += m_config.dt * m_collision_change[i];
+  }
+  m_halo.gather(x);
+  m_halo.gather(u);
+}
+
+void TimeStepper::detectFreeSurface() {
+  const auto &x = m_particles.position();
+  auto &n = m_particles.numberDensity();
+  auto &surface = m_particles.surface();
+  const ReferenceDensity &ref = m_operators.reference();
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (m_particles.isDummy(i)) {
+      surface[i] = 0;
+      continue;
+    }
+    n[i] = m_operators.numberDensity(x, m_neighbors.narrow, i); // eq. (4)
+    const double n_ratio = n[i] / ref.n0_gradient;
+    // |F| (eq. 10) only matters between the two number-density thresholds (eq. 11)
+    const bool needs_f = n_ratio >= m_surface.low && n_ratio < m_surface.high;
+    const double f_ratio = needs_f ? norm(m_operators.asymmetry(x, m_neighbors.narrow, i)) / ref.asymmetry_surface : 0;
+    // a wall particle out of contact with the fluid feels no pressure: its number-density
+    // deficit at tank edges and corners is geometry, not compression
+    const bool dry_wall = !m_particles.isFluid(i) && !hasFluidNeighbor(i);
+    surface[i] = dry_wall || m_surface.isSurface(n_ratio, f_ratio) ? 1 : 0;
+  }
+  m_halo.gather(surface);
+}
+
+bool TimeStepper::hasFluidNeighbor(std::size_t i) const {
+  const NeighborRows &narrow = m_neighbors.narrow;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k)
+    if (m_particles.isFluid(narrow.index[k])) return true;
+  return false;
+}
+
+PressureSolveReport TimeStepper::solvePressure() {
+  const auto &x = m_particles.position();
+  const auto &u = m_particles.velocity();
+  const auto &n = m_particles.numberDensity();
+  const double n0 = m_operators.reference().n0_gradient;
+  const double rho = m_config.density, dt = m_config.dt, gamma = m_config.mps.gamma;
+  m_pressure.numberRows(m_particles);
+  m_halo.gather(m_particles.ppeRow());
+  m_rhs.assign(m_particles.ownedCount(), 0.0);
+  updateDummyGradient();
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
+    const double divergence = m_operators.divergence(x, u, m_neighbors.narrow, i);
+    // mixed source term, eq. (8), less the dummies' known share of the Laplacian
+    m_rhs[i] = (1.0 - gamma) * rho / dt * divergence - gamma * rho / (dt * dt) * (n[i] - n0) / n0 -
+               m_operators.dummyLaplacian(x, m_particles.kind(), m_neighbors.wide, i, m_dummy_gradient[i]);
+  }
+  const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors.wide, m_rhs);
+  if (m_config.mps.clamp_negative_pressure) {
+    auto &p = m_particles.pressure();
+    for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) p[i] = std::max(0.0, p[i]);
+  }
+  m_halo.gather(m_particles.pressure());
+  return report;
+}
+
+void TimeStepper::updateDummyGradient() {
+  const auto &x = m_particles.position();
+  const auto &u = m_particles.velocity();
+  m_dummy_gradient.assign(m_particles.ownedCount(), Vec3{});
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (m_particles.solvesPressure(i))
+      m_dummy_gradient[i] = m_config.density * m_motion.bodyForce(m_kinematics, x[i], u[i]);
+}
+
+void TimeStepper::correct() {
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  const double dt = m_config.dt, rho = m_config.density;
+  std::vector<Vec3> gradient(m_particles.ownedCount());
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (m_particles.isFluid(i))
+      gradient[i] = m_operators.pressureGradient(x, m_particles.pressure(), m_particles.kind(), m_neighbors.narrow, i,
+                                                 m_dummy_gradient[i]);
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    const Vec3 du = (-dt / rho) * gradient[i]; // u^{n+1} - u* from eq. (2) with eq. (5)
+    u[i] += du;
+    x[i] += dt * du;
+  }
+}
+
+double TimeStepper::enforceWalls() {
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  double clamps = 0;
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    bool clamped = false;
+    for (int d = 0; d < 3; ++d) {
+      if (x[i][d] < 0.0) {
+        x[i][d] = 0.0;
+        u[i][d] = std::max(0.0, u[i][d]);
+        clamped = true;
+      } else if (x[i][d] > m_config.tank_size[d]) {
+        x[i][d] = m_config.tank_size[d];
+        u[i][d] = std::min(0.0, u[i][d]);
+        clamped = true;
+      }
+    }
+    clamps += clamped ? 1 : 0;
+  }
+  return clamps;
+}
+
+std::string TimeStepper::describeFastest(double displacement) const {
+  const auto &x = m_particles.position();
+  std::vector<double> found{-1.0, -1e300, -1e300, -1e300, -1e300, -1e300, -1e300};
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (m_particles.isFluid(i) && norm(x[i] - m_start_position[i]) == displacement) {
+      const Vec3 &u = m_particles.velocity()[i];
+      found = {static_cast<double>(m_particles.globalId()[i]), x[i].x, x[i].y, x[i].z, u.x, u.y, u.z};
+      break;
+    }
+  found = m_comm.max(found);
+  char text[200];
+  std::snprintf(text, sizeof text, "%lld at (%.4f, %.4f, %.4f) m with velocity (%.3f, %.3f, %.3f) m/s",
+                static_cast<long long>(found[0]), found[1], found[2], found[3], found[4], found[5], found[6]);
+  return text;
+}
+
+StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
+  const auto &x = m_particles.position();
+  const auto &u = m_particles.velocity();
+  const auto &n = m_particles.numberDensity();
+  const double n0 = m_operators.reference().n0_gradient;
+  // maxima over ranks: [max |u|, max displacement, -min ratio, max ratio, bad id]
+  std::vector<double> local{0.0, 0.0, -1e300, 0.0, -1.0};
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    const double speed = norm(u[i]);
+    const double moved = norm(x[i] - m_start_position[i]);
+    if (!std::isfinite(speed) || !std::isfinite(moved)) {
+      local[4] = std::max(local[4], static_cast<double>(m_particles.globalId()[i]));
+      continue;
+    }
+    local[0] = std::max(local[0], speed);
+    local[1] = std::max(local[1], moved);
+    const double ratio = n[i] / n0;
+    if (!m_particles.surface()[i]) local[2] = std::max(local[2], -ratio);
+    local[3] = std::max(local[3], ratio);
+  }
+  const std::vector<double> global = m_comm.max(local);
+  StepFigures f;
+  f.max_velocity = global[0];
+  f.max_displacement = global[1];
+  f.min_density_ratio = -global[2];
+  f.max_density_ratio = global[3];
+  f.bad_particle = global[4];
+  f.wall_clamps = m_comm.sum(wall_clamps);
+  return f;
+}
+
+} // namespace mps

@@ -1,0 +1,97 @@
+#pragma once
+// TimeStepper: owns this rank's particles and advances them by one MPS step, written as the
+// algorithm reads in Yang, Tang & Wan, sections 2.5-2.6 (see advance()):
+//
+//   1. migrate       particles that left this rank's cells change owner
+//   2. halo          ghosts of the neighbour ranks' particles near this rank's cells
+//   3. predict       u* = u^n + dt (nu lap u^n + f),  r* = r^n + dt u*      (eq. 2, explicit part)
+//                    then the collision model keeps particles from overlapping (Lee et al. 2011)
+//   4. free surface  n* at r*, asymmetry F; P = 0 on surface particles    (eqs. 4, 9-11)
+//   5. pressure      PPE with the mixed source, one distributed solve       (eq. 8)
+//   6. correct       u^{n+1} = u* - dt/rho grad P, r^{n+1} = r* + dt (u^{n+1} - u*)   (eq. 5)
+//   7. walls         a fluid particle that crossed a tank wall is put back on it
+//
+// Everything is solved in the tank frame; TankMotion supplies the inertial body force f.
+#include "config/case_config.hpp"
+#include "core/communicator.hpp"
+#include "motion/tank_lattice.hpp"
+#include "motion/tank_motion.hpp"
+#include "mps/free_surface.hpp"
+#include "mps/mps_operators.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "parallel/cell_decomposition.hpp"
+#include "parallel/halo_plan.hpp"
+#include "parallel/migration_plan.hpp"
+#include "particles/particle_set.hpp"
+#include "ppe/pressure_solver.hpp"
+#include "solver/run_statistics.hpp"
+#include "solver/stage_timers.hpp"
+
+#include <memory>
+
+namespace mps {
+
+class TimeStepper {
+public:
+  TimeStepper(const CaseConfig &config, const Communicator &comm);
+
+  /// Advances by one time step and returns the step's reduced figures.
+  /// Throws SimulationError (on every rank) for a NaN, a too-large step or a failed solve.
+  StepFigures advance();
+
+  double time() const { return m_time; }
+  long step() const { return m_step; }
+  const ParticleSet &particles() const { return m_particles; }
+  const MpsOperators &operators() const { return m_operators; }
+  const StageTimers &timers() const { return m_timers; }
+  const TankMotion &motion() const { return m_motion; }
+  std::int64_t globalCount(ParticleKind kind) const;
+  /// Fluid particles outside the tank (after the wall safety net: 0 unless the run broke).
+  std::int64_t particlesOutsideTank() const;
+  /// Mean ghost count per rank in the last step.
+  double ghostCount() const { return static_cast<double>(m_particles.ghostCount()); }
+
+private:
+  void createParticles();
+  void migrateParticles();
+  void exchangeGhosts();
+  void findNeighbors();
+  void predict(const TankKinematics &kinematics);
+  void refreshGhostPrediction();
+  void resolveCollisions();
+  void detectFreeSurface();
+  bool hasFluidNeighbor(std::size_t i) const;
+  PressureSolveReport solvePressure();
+  void updateDummyGradient();
+  void correct();
+  double enforceWalls();
+  StepFigures reduceFigures(double wall_clamps) const;
+  /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
+  std::string describeFastest(double displacement) const;
+
+  const CaseConfig &m_config;
+  Communicator m_comm;
+  TankLattice m_lattice;
+  TankMotion m_motion;
+  MpsOperators m_operators;
+  FreeSurfaceCriterion m_surface;
+  CollisionModel m_collision;
+  CellDecomposition m_decomposition;
+  HaloPlan m_halo;
+  MigrationPlan m_migration;
+  ParticleSet m_particles;
+  NeighborList m_neighbors;
+  PressureSolver m_pressure;
+  StageTimers m_timers;
+
+  std::vector<Vec3> m_start_position; ///< r^n of owned particles, for the displacement check
+  std::vector<Vec3> m_predicted_velocity;
+  std::vector<double> m_rhs;
+  std::vector<Vec3> m_collision_change;
+  std::vector<Vec3> m_dummy_gradient; ///< rho f per owned particle: pressure gradient extrapolated into dummies
+  TankKinematics m_kinematics;        ///< of the step being taken
+  double m_time = 0.0;
+  long m_step = 0;
+};
+
+} // namespace mps
