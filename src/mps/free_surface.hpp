@@ -5,7 +5,15 @@
 //   low n0 <= n < high n0 and |F| > asymmetry |F|0  -> surface (eq. 11);
 //   otherwise                         -> interior (pressure from the PPE).
 // The paper's values: low 0.8, high 0.97, asymmetry 0.9.
+#include "core/vec3.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particle_set.hpp"
+
+#include <vector>
+
 namespace mps {
+
+class MpsOperators;
 
 struct FreeSurfaceCriterion {
   double low = 0.8;
@@ -19,5 +27,26 @@ struct FreeSurfaceCriterion {
     return false;
   }
 };
+
+/// Free-surface state of a fluid particle i (FreeSurfaceCriterion on n/n0 and |F|/|F|0) with its
+/// number density n_i (eq. 4). F (eq. 10) is summed over the fluid neighbours and their mirror
+/// images in the tank walls closer than re: the images stand in for the wall and dummy particles
+/// below the water line, without filling the empty space above it as the wall particles standing
+/// above the water line would (they would hide a surface particle next to a wall or edge).
+/// `tank_size`: the walls are the planes 0 and tank_size along each axis of the tank frame.
+struct SurfaceState {
+  double number_density = 0.0;
+  bool surface = false;
+};
+SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
+                           const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                           const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
+
+/// Free-surface state of a wall particle i, given the states of the fluid particles: a wall
+/// particle mirrors the fluid particle nearest to its mirror image inside the tank and shares
+/// its state; with no fluid particle within l0 of that image it is "dry" and carries P = 0.
+SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3> &x,
+                          const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
+                          const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
 
 } // namespace mps

@@ -5,7 +5,7 @@
 namespace mps {
 
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form)
-    : m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
+    : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
       m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
       m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
 
@@ -17,11 +17,7 @@ double MpsOperators::numberDensity(const std::vector<Vec3> &x, const NeighborRow
 
 Vec3 MpsOperators::asymmetry(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
   Vec3 f;
-  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
-    const Vec3 rji = x[i] - x[narrow.index[k]];
-    const double r = norm(rji);
-    if (r > 0) f += (m_wg(r) / r) * rji;
-  }
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) f += asymmetryTerm(x[i], x[narrow.index[k]]);
   return (kDimension / m_reference.n0_gradient) * f;
 }
 

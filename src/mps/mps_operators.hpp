@@ -33,6 +33,7 @@ public:
                GradientForm gradient_form = GradientForm::Conservative);
 
   const ReferenceDensity &reference() const { return m_reference; }
+  double spacing() const { return m_spacing; }
   const KernelWeight &gradientWeight() const { return m_wg; }
   const KernelWeight &laplacianWeight() const { return m_wl; }
 
@@ -41,6 +42,12 @@ public:
 
   /// <F>_i = D/n0 sum_j (r_i - r_j)/|r_ij| W(r_ij), eq. (10), over the narrow row.
   Vec3 asymmetry(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const;
+  /// One term of eq. (10) for a neighbour at r_j, without the D/n0 factor.
+  Vec3 asymmetryTerm(const Vec3 &ri, const Vec3 &rj) const {
+    const Vec3 rji = ri - rj;
+    const double r = norm(rji);
+    return r > 0 && r < m_wg.re ? (m_wg(r) / r) * rji : Vec3{};
+  }
 
   /// <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i)/|r_ij|^2 W(r_ij) (the MPS divergence model).
   double divergence(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &narrow,
@@ -76,6 +83,7 @@ public:
                       const NeighborRows &narrow, std::size_t i, const CollisionModel &model, Vec3 &change) const;
 
 private:
+  double m_spacing;
   GradientForm m_gradient_form;
   KernelWeight m_wg, m_wl;
   ReferenceDensity m_reference;

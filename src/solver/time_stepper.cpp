@@ -205,32 +205,25 @@ void TimeStepper::resolveCollisions() {
 
 void TimeStepper::detectFreeSurface() {
   const auto &x = m_particles.position();
+  const auto &kind = m_particles.kind();
   auto &n = m_particles.numberDensity();
   auto &surface = m_particles.surface();
-  const ReferenceDensity &ref = m_operators.reference();
-  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
-    if (m_particles.isDummy(i)) {
-      surface[i] = 0;
-      continue;
+  const std::size_t owned = m_particles.ownedCount();
+  std::fill(surface.begin(), surface.end(), 0);
+  for (std::size_t i = 0; i < owned; ++i) // fluid first: the walls mirror their states
+    if (m_particles.isFluid(i)) {
+      const SurfaceState s = classifyFluid(m_operators, m_surface, x, kind, m_neighbors.narrow, i, m_config.tank_size);
+      n[i] = s.number_density;
+      surface[i] = s.surface;
     }
-    n[i] = m_operators.numberDensity(x, m_neighbors.narrow, i); // eq. (4)
-    const double n_ratio = n[i] / ref.n0_gradient;
-    // |F| (eq. 10) only matters between the two number-density thresholds (eq. 11)
-    const bool needs_f = n_ratio >= m_surface.low && n_ratio < m_surface.high;
-    const double f_ratio = needs_f ? norm(m_operators.asymmetry(x, m_neighbors.narrow, i)) / ref.asymmetry_surface : 0;
-    // a wall particle out of contact with the fluid feels no pressure: its number-density
-    // deficit at tank edges and corners is geometry, not compression
-    const bool dry_wall = !m_particles.isFluid(i) && !hasFluidNeighbor(i);
-    surface[i] = dry_wall || m_surface.isSurface(n_ratio, f_ratio) ? 1 : 0;
-  }
   m_halo.gather(surface);
-}
-
-bool TimeStepper::hasFluidNeighbor(std::size_t i) const {
-  const NeighborRows &narrow = m_neighbors.narrow;
-  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k)
-    if (m_particles.isFluid(narrow.index[k])) return true;
-  return false;
+  for (std::size_t i = 0; i < owned; ++i)
+    if (kind[i] == ParticleKind::Wall) {
+      const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, i, m_config.tank_size);
+      n[i] = s.number_density;
+      surface[i] = s.surface;
+    }
+  m_halo.gather(surface);
 }
 
 PressureSolveReport TimeStepper::solvePressure() {

@@ -60,7 +60,6 @@ private:
   void refreshGhostPrediction();
   void resolveCollisions();
   void detectFreeSurface();
-  bool hasFluidNeighbor(std::size_t i) const;
   PressureSolveReport solvePressure();
   void updateDummyGradient();
   void correct();

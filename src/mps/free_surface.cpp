@@ -1,0 +1,79 @@
+#include "mps/free_surface.hpp"
+
+#include "mps/mps_operators.hpp"
+
+namespace mps {
+
+namespace {
+
+/// The mirror image of a point in the tank walls it lies beyond (or is closer than `reach` to).
+struct MirrorPlanes {
+  int axis[3];
+  double plane[3];
+  int count = 0;
+
+  MirrorPlanes(const Vec3 &p, const Vec3 &tank_size, double reach) {
+    for (int d = 0; d < 3; ++d) {
+      if (p[d] < reach) axis[count] = d, plane[count++] = 0.0;
+      else if (p[d] > tank_size[d] - reach) axis[count] = d, plane[count++] = tank_size[d];
+    }
+  }
+  /// The image of p in the planes selected by the bits of `subset`.
+  Vec3 image(Vec3 p, int subset) const {
+    for (int m = 0; m < count; ++m)
+      if (subset & (1 << m)) p[axis[m]] = 2.0 * plane[m] - p[axis[m]];
+    return p;
+  }
+};
+
+Vec3 mirroredAsymmetry(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                       const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
+  const MirrorPlanes mirror(x[i], tank_size, operators.gradientWeight().re);
+  Vec3 f;
+  for (std::int64_t k = narrow.begin(i) - 1; k < narrow.end(i); ++k) {
+    const std::size_t j = k < narrow.begin(i) ? i : narrow.index[k]; // i's own images stand in for walls too
+    if (kind[j] != ParticleKind::Fluid) continue;
+    for (int subset = j == i ? 1 : 0; subset < (1 << mirror.count); ++subset)
+      f += operators.asymmetryTerm(x[i], mirror.image(x[j], subset));
+  }
+  return (MpsOperators::kDimension / operators.reference().n0_gradient) * f;
+}
+
+} // namespace
+
+SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
+                           const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                           const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
+  const ReferenceDensity &ref = operators.reference();
+  SurfaceState state;
+  state.number_density = operators.numberDensity(x, narrow, i); // eq. (4)
+  const double n_ratio = state.number_density / ref.n0_gradient;
+  // |F| (eq. 10) only matters between the two number-density thresholds (eq. 11)
+  const bool needs_f = n_ratio >= criterion.low && n_ratio < criterion.high;
+  const double f_ratio =
+      needs_f ? norm(mirroredAsymmetry(operators, x, kind, narrow, i, tank_size)) / ref.asymmetry_surface : 0.0;
+  state.surface = criterion.isSurface(n_ratio, f_ratio);
+  return state;
+}
+
+SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3> &x,
+                          const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
+                          const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
+  SurfaceState state;
+  state.number_density = operators.numberDensity(x, narrow, i); // eq. (4), for the PPE source
+  const MirrorPlanes mirror(x[i], tank_size, 0.0);
+  const Vec3 image = mirror.image(x[i], (1 << mirror.count) - 1);
+  const double spacing = operators.spacing();
+  double nearest = spacing * spacing;
+  bool found = false;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    if (kind[j] != ParticleKind::Fluid) continue;
+    const double d2 = norm2(x[j] - image);
+    if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0;
+  }
+  if (!found) state.surface = true; // dry
+  return state;
+}
+
+} // namespace mps

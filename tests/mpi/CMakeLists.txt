@@ -1,0 +1,10 @@
+function(mps_mpi_test name ranks)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+  target_link_libraries(${name} PRIVATE mps_test_main ${ARGN})
+  add_test(NAME mpi-np${ranks}-${name} COMMAND ${MPS_MPIRUN} ${ranks} $<TARGET_FILE:${name}>)
+  set_tests_properties(mpi-np${ranks}-${name} PROPERTIES LABELS mpi ENVIRONMENT "${MPS_TEST_ENV}" PROCESSORS ${ranks})
+endfunction()
+
+mps_mpi_test(test_halo_exchange 2 mps_parallel mps_motion mps_neighbor)
+

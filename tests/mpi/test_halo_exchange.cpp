@@ -1,0 +1,114 @@
+// Halo and migration on several ranks: after a halo exchange every owned particle sees exactly
+// the neighbours it has in a single-rank build of the same particle set; migration keeps the
+// global count and the set of global ids. Every check is reduced over all ranks.
+#include "core/communicator.hpp"
+#include "lattice_fixture.hpp"
+#include "parallel/cell_decomposition.hpp"
+#include "parallel/halo_plan.hpp"
+#include "parallel/migration_plan.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+using namespace mps;
+
+namespace {
+
+struct Distributed {
+  CaseConfig config = test::smallTank(0.01, 0.12);
+  Communicator comm{MPI_COMM_WORLD};
+  TankLattice lattice{config};
+  CellDecomposition decomposition{lattice.boundsLow(), lattice.boundsHigh(), 4.51 * config.spacing, comm.rank(),
+                                  comm.size()};
+  ParticleSet owned;
+
+  Distributed() {
+    std::vector<double> weight(decomposition.cellCount(), 0.0);
+    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+      weight[decomposition.cellOf(p)] += kind == ParticleKind::Fluid ? 1.0 : 0.5;
+    });
+    decomposition.partitionSlabs(weight);
+    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
+      if (decomposition.ownerOf(p) == comm.rank()) owned.addOwned(p, kind, id);
+    });
+  }
+};
+
+/// Jiggles positions deterministically by global id, so the lattice is no longer regular.
+void jiggle(ParticleSet &particles, double amount) {
+  for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
+    const GlobalId id = particles.globalId()[i];
+    particles.position()[i] += amount * Vec3{std::sin(1.3 * id), std::cos(0.7 * id), std::sin(2.9 * id + 1)};
+  }
+}
+
+bool allRanks(const Communicator &comm, bool ok) { return !comm.any(!ok); }
+
+} // namespace
+
+TEST_CASE("every owned particle sees the same neighbours as in a single-rank build", "[halo]") {
+  Distributed d;
+  REQUIRE(d.comm.size() >= 2);
+  jiggle(d.owned, 0.2 * d.config.spacing);
+  const double wide = 4.01 * d.config.spacing, narrow = 2.1 * d.config.spacing;
+
+  // the single-rank reference: every rank builds the whole (jiggled) set itself
+  ParticleSet all = test::tankParticles(d.config);
+  jiggle(all, 0.2 * d.config.spacing);
+  NeighborList reference;
+  buildNeighborList(all.position(), all.ownedCount(), wide, narrow, nullptr, reference);
+  std::map<GlobalId, std::size_t> index_of;
+  for (std::size_t i = 0; i < all.ownedCount(); ++i) index_of[all.globalId()[i]] = i;
+
+  HaloPlan halo(d.decomposition, d.comm);
+  halo.build(d.owned.position(), d.owned.ownedCount());
+  d.owned.resizeGhosts(halo.ghostCount());
+  halo.gather(d.owned.position());
+  halo.gather(d.owned.globalId());
+  NeighborList local;
+  buildNeighborList(d.owned.position(), d.owned.ownedCount(), wide, narrow, nullptr, local);
+
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
+    const std::size_t r = index_of.at(d.owned.globalId()[i]);
+    std::set<GlobalId> mine, theirs;
+    for (auto k = local.wide.begin(i); k < local.wide.end(i); ++k) mine.insert(d.owned.globalId()[local.wide.index[k]]);
+    for (auto k = reference.wide.begin(r); k < reference.wide.end(r); ++k)
+      theirs.insert(all.globalId()[reference.wide.index[k]]);
+    mismatches += mine != theirs;
+  }
+  INFO("rank " << d.comm.rank() << ": " << mismatches << " owned particles with a different neighbour set");
+  CHECK(allRanks(d.comm, mismatches == 0));
+  CHECK(allRanks(d.comm, halo.ghostCount() > 0));
+  CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == static_cast<std::int64_t>(all.ownedCount()));
+}
+
+TEST_CASE("migration keeps the particle count and the set of global ids", "[migration]") {
+  Distributed d;
+  const std::int64_t count = d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount()));
+  std::int64_t id_sum = 0;
+  for (GlobalId id : d.owned.globalId()) id_sum += id;
+  id_sum = d.comm.sum(id_sum);
+  // move every fluid particle by 1.5 l0 along x: those near a slab boundary change owner
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
+    if (d.owned.isFluid(i)) d.owned.position()[i].x += 1.5 * d.config.spacing;
+  MigrationPlan migration(d.decomposition, d.comm);
+  migration.build(d.owned.position(), d.owned.ownedCount());
+  const std::int64_t moved = d.comm.sum(static_cast<std::int64_t>(migration.leavingCount()));
+  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
+  d.owned.setOwnedCount(migration.ownedAfter());
+
+  bool all_mine = true;
+  std::int64_t id_sum_after = 0;
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
+    all_mine = all_mine && d.decomposition.ownerOf(d.owned.position()[i]) == d.comm.rank();
+    id_sum_after += d.owned.globalId()[i];
+  }
+  CHECK(moved > 0);
+  CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == count);
+  CHECK(d.comm.sum(id_sum_after) == id_sum);
+  CHECK(allRanks(d.comm, all_mine));
+}

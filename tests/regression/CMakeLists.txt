@@ -1,0 +1,17 @@
+# Regression tests: the real executable on small cases under mpirun -np 2, checked by
+# scripts/check_run.py against analytic values (hydrostatics) with stated tolerances, and the
+# error contract (one line, exit status 1) on bad input.
+set(MPS_CHECK ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_run.py)
+set(RUN_DIR ${PROJECT_BINARY_DIR}/regression-runs)
+
+add_test(NAME regression-np2-hydrostatic-coarse
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} hydrostatic --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/hydrostatic_coarse)
+set_tests_properties(regression-np2-hydrostatic-coarse PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+
+add_test(NAME regression-np2-bad-input
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} errors --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/errors)
+set_tests_properties(regression-np2-bad-input PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)

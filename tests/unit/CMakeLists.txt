@@ -1,0 +1,13 @@
+function(mps_unit_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE mps_test_main ${ARGN})
+  add_test(NAME unit-${name} COMMAND ${name})
+  set_tests_properties(unit-${name} PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
+endfunction()
+
+mps_unit_test(test_mps_operators mps_mps mps_motion)
+mps_unit_test(test_free_surface mps_mps mps_motion)
+mps_unit_test(test_pressure_solver mps_ppe mps_motion)
+mps_unit_test(test_case_config mps_config)
+mps_unit_test(test_tank_motion mps_motion)
+target_compile_definitions(test_case_config PRIVATE MPS_TEST_CASES_DIR="${PROJECT_SOURCE_DIR}/tests/data")

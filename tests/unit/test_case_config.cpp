@@ -1,0 +1,114 @@
+// Case configuration: values read from the options database, and every kind of bad input
+// reported as a ConfigError that names the key and the problem.
+#include "config/case_config.hpp"
+#include "config/case_schema.hpp"
+#include "config/yaml_precheck.hpp"
+#include "core/error.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <petscsys.h>
+
+#include <cmath>
+#include <string>
+
+using namespace mps;
+
+namespace {
+
+const std::string kValid = "-tank_length 0.8 -tank_width 0.35 -tank_height 0.5 -fluid_depth 0.25 "
+                           "-particles_spacing 0.025 -time_end 1 -time_dt 1e-3 ";
+
+/// Reads a case from an options string in a private database.
+CaseConfig readFrom(const std::string &options) {
+  PetscOptions db;
+  REQUIRE(PetscOptionsCreate(&db) == 0);
+  REQUIRE(PetscOptionsInsertString(db, options.c_str()) == 0);
+  struct Guard {
+    PetscOptions &db;
+    ~Guard() { PetscOptionsDestroy(&db); }
+  } guard{db};
+  rejectUnknownCaseOptions(db);
+  return readCaseConfig("cases/test_case.yaml", db);
+}
+
+std::string errorOf(const std::string &options) {
+  try {
+    readFrom(options);
+  } catch (const ConfigError &e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+} // namespace
+
+TEST_CASE("a valid case is read with its defaults", "[config]") {
+  const CaseConfig c = readFrom(kValid + "-motion_omega 4.49 -motion_roll_amplitude 4 -probes_P 0,0.175,0.0575");
+  CHECK(c.case_name == "test_case");
+  CHECK(c.tank_size.x == 0.8);
+  CHECK(c.fluid_hi.z == 0.25);
+  CHECK(c.density == 1000.0);
+  CHECK(c.mps.re_laplacian == 4.01);
+  CHECK(c.motion.dof[static_cast<int>(Dof::Roll)].amplitude == Approx(4 * M_PI / 180));
+  CHECK(c.motion.dof[static_cast<int>(Dof::Roll)].omega == 4.49);
+  CHECK(c.motion.rotates());
+  CHECK_FALSE(c.motion.translates());
+  CHECK(c.motion.center.x == Approx(0.4));
+  REQUIRE(c.probes.size() == 1);
+  CHECK(c.probes[0].name == "P");
+  CHECK(c.output_dir == "out/test_case");
+  CHECK(c.stepCount() == 1000);
+}
+
+TEST_CASE("bad values are reported with the key that holds them", "[config]") {
+  CHECK_THAT(errorOf("-tank_width 0.35 -tank_height 0.5"), Catch::Contains("missing required key 'tank.length'"));
+  CHECK_THAT(errorOf(kValid + "-tank_length -1"), Catch::Contains("tank.length must be positive"));
+  CHECK_THAT(errorOf(kValid + "-tank_length abc"), Catch::Contains("'abc' is not a number"));
+  CHECK_THAT(errorOf(kValid + "-fluid_depth 0.6"), Catch::Contains("fluid.depth 0.6 exceeds tank.height"));
+  CHECK_THAT(errorOf(kValid + "-time_dt 0"), Catch::Contains("time.dt must be positive"));
+  CHECK_THAT(errorOf(kValid + "-particles_spacing 0"), Catch::Contains("particles.spacing must be positive"));
+  CHECK_THAT(errorOf(kValid + "-probes_P 0,0.175,0.9"), Catch::Contains("probe 'P' at z = 0.9 lies outside the tank"));
+  CHECK_THAT(errorOf(kValid + "-probes_P 0,0.175"), Catch::Contains("expected a list of 3 numbers"));
+  CHECK_THAT(errorOf(kValid + "-motion_surge_amplitude 0.02"), Catch::Contains("no omega"));
+  CHECK_THAT(errorOf(kValid + "-mps_gradient sideways"), Catch::Contains("mps.gradient must be"));
+}
+
+TEST_CASE("fluid outside the tank is an error", "[config]") {
+  const std::string box = "-tank_length 0.8 -tank_width 0.35 -tank_height 0.5 -particles_spacing 0.025 "
+                          "-time_end 1 -time_dt 1e-3 ";
+  CHECK_THAT(errorOf(box + "-fluid_box 0,0,0,0.9,0.35,0.2"), Catch::Contains("lies outside the tank"));
+  CHECK_THAT(errorOf(box + "-fluid_box 0.5,0,0,0.2,0.35,0.2"), Catch::Contains("fluid.box is empty"));
+  CHECK_THAT(errorOf(kValid + "-fluid_box 0,0,0,0.2,0.35,0.2"), Catch::Contains("not both"));
+}
+
+TEST_CASE("a misspelled option is an error, not ignored", "[config]") {
+  CHECK_THAT(errorOf(kValid + "-tank_lenght 0.8"), Catch::Contains("unknown option -tank_lenght"));
+  CHECK(isKnownCaseKey("ppe_ksp_rtol"));
+  CHECK(isKnownCaseKey("probes_Sensor1"));
+  CHECK_FALSE(isKnownCaseKey("probes_"));
+  CHECK_FALSE(isInCaseSection("log_view"));
+}
+
+TEST_CASE("the YAML pre-check names file and line", "[config]") {
+  const std::string dir = MPS_TEST_CASES_DIR;
+  CHECK_NOTHROW(precheckCaseFile(dir + "/valid_case.yaml"));
+  const auto keys = flattenYamlKeys(dir + "/valid_case.yaml");
+  REQUIRE(keys.size() == 12);
+  CHECK(keys[0].name == "tank_length");
+  CHECK(keys.back().name == "probes_P");
+  CHECK(keys.back().line == 10);
+  try {
+    precheckCaseFile(dir + "/unknown_key.yaml");
+    FAIL("no error for an unknown key");
+  } catch (const ConfigError &e) {
+    CHECK_THAT(e.what(), Catch::Contains("unknown_key.yaml:3: unknown key 'fluid.depht'"));
+  }
+  try {
+    precheckCaseFile(dir + "/malformed.yaml");
+    FAIL("no error for malformed YAML");
+  } catch (const ConfigError &e) {
+    CHECK_THAT(e.what(), Catch::Contains("malformed.yaml:") && Catch::Contains("YAML syntax error"));
+  }
+  CHECK_THROWS_WITH(precheckCaseFile(dir + "/no_such_file.yaml"), Catch::Contains("cannot open case file"));
+}

@@ -1,0 +1,105 @@
+// MPS operators on a regular lattice against analytic values (Yang, Tang & Wan, eqs. 3-7, 10).
+#include "lattice_fixture.hpp"
+#include "mps/mps_operators.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mps;
+
+namespace {
+constexpr double l0 = 0.01;
+const double re_g = 2.1 * l0, re_l = 4.01 * l0;
+} // namespace
+
+TEST_CASE("kernel weight follows eq. (3)", "[kernel]") {
+  const KernelWeight w{re_g};
+  CHECK(w(re_g) == 0.0);
+  CHECK(w(1.5 * re_g) == 0.0);
+  CHECK(w(0.0) == Approx(1.0 / 0.15 - 1.0));
+  CHECK(w(0.5 * re_g) == Approx(1.0 / 0.575 - 1.0));
+}
+
+TEST_CASE("n0 and lambda of the cubic lattice", "[reference]") {
+  const ReferenceDensity ref = ReferenceDensity::fromLattice(l0, re_g, re_l);
+  // shells within 2.1 l0: 6 at l0, 12 at sqrt(2) l0, 8 at sqrt(3) l0, 6 at 2 l0
+  const KernelWeight w{re_g};
+  const double n0 = 6 * w(l0) + 12 * w(std::sqrt(2.0) * l0) + 8 * w(std::sqrt(3.0) * l0) + 6 * w(2 * l0);
+  CHECK(ref.n0_gradient == Approx(n0).epsilon(1e-12));
+  // lambda lies between the nearest and the farthest neighbour distance squared
+  CHECK(ref.lambda > l0 * l0);
+  CHECK(ref.lambda < re_l * re_l);
+  // and is independent of the spacing in units of l0^2
+  const ReferenceDensity coarse = ReferenceDensity::fromLattice(2 * l0, 2 * re_g, 2 * re_l);
+  CHECK(coarse.lambda / (4 * l0 * l0) == Approx(ref.lambda / (l0 * l0)).epsilon(1e-12));
+  CHECK(coarse.n0_laplacian == Approx(ref.n0_laplacian).epsilon(1e-12));
+  CHECK(ref.asymmetry_surface > 0.0);
+}
+
+TEST_CASE("Laplacian of quadratic fields is exact in the interior", "[laplacian]") {
+  std::size_t c = 0;
+  const auto x = test::latticeBlock(l0, 6, c);
+  const auto list = test::neighborsOf(x, re_l, re_g);
+  const MpsOperators ops(l0, re_g, re_l);
+  std::vector<double> phi(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    phi[i] = 7.0 + x[i].x * x[i].x + 2 * x[i].y * x[i].y - x[i].z * x[i].z + 3 * x[i].x * x[i].y + 5 * x[i].z;
+  CHECK(ops.laplacian(x, phi, list.wide, c) == Approx(4.0).epsilon(1e-9));
+  std::vector<Vec3> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) u[i] = {x[i].x * x[i].x, x[i].y * x[i].z, 2.0 - x[i].z};
+  const Vec3 lap = ops.laplacian(x, u, list.wide, c);
+  CHECK(lap.x == Approx(2.0).epsilon(1e-9));
+  CHECK(std::abs(lap.y) < 1e-9);
+  CHECK(std::abs(lap.z) < 1e-9);
+}
+
+TEST_CASE("gradient of a linear field is exact in the interior, both forms of eq. (5)", "[gradient]") {
+  std::size_t c = 0;
+  const auto x = test::latticeBlock(l0, 4, c);
+  const auto list = test::neighborsOf(x, re_l, re_g);
+  std::vector<double> p(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) p[i] = 1000.0 + 3000 * x[i].x - 2000 * x[i].y + 500 * x[i].z;
+  const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
+  for (GradientForm form : {GradientForm::Conservative, GradientForm::Minimum}) {
+    const MpsOperators ops(l0, re_g, re_l, form);
+    const Vec3 g = ops.pressureGradient(x, p, kind, list.narrow, c, Vec3{});
+    CHECK(g.x == Approx(3000.0).epsilon(1e-9));
+    CHECK(g.y == Approx(-2000.0).epsilon(1e-9));
+    CHECK(g.z == Approx(500.0).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("divergence of a linear velocity field is its trace", "[divergence]") {
+  std::size_t c = 0;
+  const auto x = test::latticeBlock(l0, 4, c);
+  const auto list = test::neighborsOf(x, re_l, re_g);
+  const MpsOperators ops(l0, re_g, re_l);
+  std::vector<Vec3> u(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    u[i] = {2 * x[i].x + x[i].y, -0.5 * x[i].y + 4 * x[i].z, 1.5 * x[i].z - x[i].x};
+  CHECK(ops.divergence(x, u, list.narrow, c) == Approx(3.0).epsilon(1e-9));
+}
+
+TEST_CASE("number density of an interior lattice point is n0; asymmetry vanishes", "[density]") {
+  std::size_t c = 0;
+  const auto x = test::latticeBlock(l0, 4, c);
+  const auto list = test::neighborsOf(x, re_l, re_g);
+  const MpsOperators ops(l0, re_g, re_l);
+  CHECK(ops.numberDensity(x, list.narrow, c) == Approx(ops.reference().n0_gradient).epsilon(1e-12));
+  CHECK(norm(ops.asymmetry(x, list.narrow, c)) < 1e-9);
+}
+
+TEST_CASE("collision model removes the approaching part of the relative velocity", "[collision]") {
+  const std::vector<Vec3> x{{0, 0, 0}, {0.3 * l0, 0, 0}};
+  std::vector<Vec3> u{{1.0, 0.2, 0}, {-1.0, 0, 0}};
+  const std::vector<ParticleKind> kind(2, ParticleKind::Fluid);
+  const auto list = test::neighborsOf(x, re_l, re_g);
+  const MpsOperators ops(l0, re_g, re_l);
+  const CollisionModel model{0.5 * l0, 0.2};
+  Vec3 change;
+  REQUIRE(ops.collisionChange(x, u, kind, list.narrow, 0, model, change) == 1);
+  // closing speed 2 m/s along x; each particle takes half of (1 + e) * 2
+  CHECK(change.x == Approx(-1.2));
+  CHECK(change.y == 0.0);
+  u[1] = {2.0, 0, 0}; // separating: no change
+  CHECK(ops.collisionChange(x, u, kind, list.narrow, 0, model, change) == 0);
+}
