@@ -9,8 +9,8 @@
 tank: {length: 0.8, width: 0.35, height: 0.5}
 fluid: {depth: 0.25, density: 1000, viscosity: 1.0e-6}
 gravity: 9.81
-particles: {spacing: 0.025}
-time: {end: 6.0, dt: 1.0e-3}
+particles: {spacing: 0.025, skin: 0.8}
+time: {end: 5.0, dt: 2.0e-3}
 motion:
   omega: 4.49
   surge: {amplitude: 0.0575}

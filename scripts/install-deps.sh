@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev
   catch2
-  python3-yaml python3-numpy python3-h5py python3-matplotlib
+  libyaml-dev python3 python3-numpy python3-h5py python3-matplotlib
 )
 
 missing=()

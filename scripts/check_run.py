@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Regression checks that run the mpslosh executable (standard library only).
+
+  check_run.py hydrostatic --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
+      runs the case and checks the mean probe pressure over the last half of the run against
+      rho g (d - z) within --tolerance (default 3 %), and particles_lost == 0.
+  check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
+      runs bad inputs and checks each exits with status 1 and prints one line
+      "mpslosh: error: ..." naming the cause.
+Exit status 0 when every check holds; the last line says "N passed, M failed".
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
+def run(args, extra, timeout):
+    cmd = [args.mpirun, "-np", str(args.ranks), args.exe] + extra
+    print("+ " + " ".join(cmd), flush=True)
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
+
+
+def read_probe(path, name):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return [float(r["time"]) for r in rows], [float(r[name]) for r in rows]
+
+
+def check_hydrostatic(args):
+    os.makedirs(args.out, exist_ok=True)
+    result = run(args, [args.case, "-output_dir", args.out], timeout=1200)
+    sys.stdout.write(result.stdout[-2000:])
+    checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
+    if result.returncode == 0:
+        summary = json.load(open(os.path.join(args.out, "summary.json")))
+        times, p = read_probe(os.path.join(args.out, "probes.csv"), "P")
+        t_end = times[-1]
+        window = [v for t, v in zip(times, p) if t >= 0.5 * t_end]
+        mean, rms = statistics.fmean(window), statistics.pstdev(window)
+        expected = args.density * args.gravity * (args.depth - args.z)
+        error = mean / expected - 1.0
+        print(f"hydrostatic: mean P over [{0.5 * t_end:.2f}, {t_end:.2f}] s = {mean:.1f} Pa, RMS {rms:.1f} Pa, "
+              f"expected {expected:.1f} Pa, error {100 * error:+.2f} % (tolerance {100 * args.tolerance:.1f} %); "
+              f"max velocity {summary['max_velocity']:.3f} m/s; particles lost {summary['particles_lost']}")
+        checks.append(("mean probe pressure within tolerance", abs(error) <= args.tolerance, f"{100 * error:+.2f} %"))
+        checks.append(("no particle lost", summary["particles_lost"] == 0, str(summary["particles_lost"])))
+        checks.append(("summary has every key", all(k in summary for k in REQUIRED_KEYS),
+                       str([k for k in REQUIRED_KEYS if k not in summary])))
+    return checks
+
+
+REQUIRED_KEYS = ["ranks", "fluid_particles", "wall_particles", "steps", "simulated_time", "wall_time_s",
+                 "us_per_particle_step", "ksp_iterations_mean", "ksp_iterations_max", "particles_lost",
+                 "max_velocity", "min_number_density_ratio", "max_number_density_ratio"]
+
+
+def check_errors(args):
+    os.makedirs(args.out, exist_ok=True)
+    malformed = os.path.join(args.out, "malformed.yaml")
+    with open(malformed, "w") as f:
+        f.write("tank: {length: 0.8, width: 0.35\nfluid: {depth: 0.25}\n")
+    unknown = os.path.join(args.out, "unknown.yaml")
+    with open(unknown, "w") as f:
+        f.write(open(args.case).read() + "\nsloshing:\n  colour: blue\n")
+    short = [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_end", "0.005"]
+    cases = [
+        ("missing case file", [os.path.join(args.out, "no_such_case.yaml")], "cannot open case file"),
+        ("malformed YAML", [malformed], "YAML syntax error"),
+        ("unknown key in the file", [unknown], "unknown key 'sloshing.colour'"),
+        ("misspelled option", short + ["-time_endd", "1"], "unknown option -time_endd"),
+        ("negative size", short + ["-tank_length", "-1"], "tank.length must be positive"),
+        ("fluid outside the tank", short + ["-fluid_depth", "0.7"], "exceeds tank.height"),
+        ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
+        ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
+        ("time step too large", [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_dt", "0.05",
+                                 "-time_end", "1"], "reduce time.dt"),
+    ]
+    checks = []
+    for name, extra, expected in cases:
+        try:
+            result = run(args, extra, timeout=300)
+        except subprocess.TimeoutExpired:
+            checks.append((name, False, "hung (no exit within 300 s)"))
+            continue
+        lines = [l for l in result.stderr.splitlines() if l.startswith("mpslosh:")]
+        ok = result.returncode == 1 and len(lines) == 1 and expected in lines[0]
+        checks.append((name, ok, f"exit {result.returncode}, message {lines!r}"))
+    return checks
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("mode", choices=["hydrostatic", "errors"])
+    parser.add_argument("--exe", required=True)
+    parser.add_argument("--case", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--mpirun", default="mpirun")
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--tolerance", type=float, default=0.03)
+    parser.add_argument("--depth", type=float, default=0.25)
+    parser.add_argument("--z", type=float, default=0.0575)
+    parser.add_argument("--density", type=float, default=1000.0)
+    parser.add_argument("--gravity", type=float, default=9.81)
+    args = parser.parse_args()
+    checks = check_hydrostatic(args) if args.mode == "hydrostatic" else check_errors(args)
+    for name, ok, detail in checks:
+        print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")
+    failed = sum(1 for _, ok, _ in checks if not ok)
+    print(f"{len(checks) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
