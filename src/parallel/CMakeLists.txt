@@ -1,3 +1,3 @@
 # The only module that moves particle data between ranks (MPI point-to-point).
-add_library(mps_parallel cell_decomposition.cpp halo_plan.cpp migration_plan.cpp)
+add_library(mps_parallel cell_decomposition.cpp halo_plan.cpp migration_plan.cpp neighbor_exchange.cpp)
 target_link_libraries(mps_parallel PUBLIC mps_core mps_particles)

@@ -1,9 +1,9 @@
 #include "parallel/halo_plan.hpp"
 
 #include "core/error.hpp"
+#include "parallel/neighbor_exchange.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <cstring>
 
 namespace mps {
@@ -11,11 +11,6 @@ namespace mps {
 namespace {
 constexpr int kCountTag = 701;
 constexpr int kDataTag = 702;
-
-int toMpiCount(std::size_t bytes) {
-  if (bytes > static_cast<std::size_t>(INT_MAX)) abortAll("HaloPlan: message larger than 2 GB");
-  return static_cast<int>(bytes);
-}
 } // namespace
 
 HaloPlan::HaloPlan(const CellDecomposition &decomposition, const Communicator &comm)
@@ -42,14 +37,9 @@ void HaloPlan::build(const std::vector<Vec3> &positions, std::size_t owned_count
       m_exports[it - m_neighbors.begin()].push_back(static_cast<std::int32_t>(i));
     }
   }
-  std::vector<std::uint64_t> send_count(nn), recv_count(nn);
-  std::vector<MPI_Request> requests(2 * nn);
-  for (std::size_t n = 0; n < nn; ++n) {
-    send_count[n] = m_exports[n].size();
-    MPI_Irecv(&recv_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[n]);
-    MPI_Isend(&send_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[nn + n]);
-  }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  std::vector<std::uint64_t> send_count(nn);
+  for (std::size_t n = 0; n < nn; ++n) send_count[n] = m_exports[n].size();
+  const std::vector<std::uint64_t> recv_count = exchangeCounts(m_comm, m_neighbors, send_count, kCountTag);
   m_import_count.assign(nn, 0);
   m_import_offset.assign(nn, 0);
   m_ghost_total = 0;
@@ -68,15 +58,12 @@ void HaloPlan::gatherBytes(char *data, std::size_t element_size, std::size_t ele
   const std::size_t nn = m_neighbors.size();
   std::vector<MPI_Request> requests(2 * nn);
   for (std::size_t n = 0; n < nn; ++n)
-    MPI_Irecv(data + m_import_offset[n] * element_size, toMpiCount(m_import_count[n] * element_size), MPI_BYTE,
+    MPI_Irecv(data + m_import_offset[n] * element_size, messageBytes(m_import_count[n] * element_size, "HaloPlan"), MPI_BYTE,
               m_neighbors[n], kDataTag, m_comm.raw(), &requests[n]);
   for (std::size_t n = 0; n < nn; ++n) {
     std::vector<char> &buffer = m_send_buffers[n];
-    buffer.resize(m_exports[n].size() * element_size);
-    for (std::size_t k = 0; k < m_exports[n].size(); ++k)
-      std::memcpy(buffer.data() + k * element_size, data + static_cast<std::size_t>(m_exports[n][k]) * element_size,
-                  element_size);
-    MPI_Isend(buffer.data(), toMpiCount(buffer.size()), MPI_BYTE, m_neighbors[n], kDataTag, m_comm.raw(),
+    packElements(data, element_size, m_exports[n], buffer);
+    MPI_Isend(buffer.data(), messageBytes(buffer.size(), "HaloPlan"), MPI_BYTE, m_neighbors[n], kDataTag, m_comm.raw(),
               &requests[nn + n]);
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);

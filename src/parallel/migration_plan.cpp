@@ -1,20 +1,15 @@
 #include "parallel/migration_plan.hpp"
 
 #include "core/error.hpp"
+#include "parallel/neighbor_exchange.hpp"
 
 #include <algorithm>
-#include <climits>
 
 namespace mps {
 
 namespace {
 constexpr int kCountTag = 711;
 constexpr int kDataTag = 712;
-
-int toMpiCount(std::size_t bytes) {
-  if (bytes > static_cast<std::size_t>(INT_MAX)) abortAll("MigrationPlan: message larger than 2 GB");
-  return static_cast<int>(bytes);
-}
 } // namespace
 
 MigrationPlan::MigrationPlan(const CellDecomposition &decomposition, const Communicator &comm)
@@ -41,14 +36,9 @@ void MigrationPlan::build(const std::vector<Vec3> &positions, std::size_t owned_
     m_leavers[it - m_neighbors.begin()].push_back(static_cast<std::int32_t>(i));
     ++m_leaving;
   }
-  std::vector<std::uint64_t> send_count(nn), recv_count(nn);
-  std::vector<MPI_Request> requests(2 * nn);
-  for (std::size_t n = 0; n < nn; ++n) {
-    send_count[n] = m_leavers[n].size();
-    MPI_Irecv(&recv_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[n]);
-    MPI_Isend(&send_count[n], 1, MPI_UINT64_T, m_neighbors[n], kCountTag, m_comm.raw(), &requests[nn + n]);
-  }
-  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  std::vector<std::uint64_t> send_count(nn);
+  for (std::size_t n = 0; n < nn; ++n) send_count[n] = m_leavers[n].size();
+  const std::vector<std::uint64_t> recv_count = exchangeCounts(m_comm, m_neighbors, send_count, kCountTag);
   m_arrive_count.assign(recv_count.begin(), recv_count.end());
   m_arriving = 0;
   for (std::size_t c : m_arrive_count) m_arriving += c;
@@ -64,17 +54,14 @@ void MigrationPlan::exchangeBytes(char *data, std::size_t element_size, std::siz
   std::vector<MPI_Request> requests(2 * nn);
   std::size_t offset = 0;
   for (std::size_t n = 0; n < nn; ++n) {
-    MPI_Irecv(m_scratch.data() + offset, toMpiCount(m_arrive_count[n] * element_size), MPI_BYTE, m_neighbors[n],
+    MPI_Irecv(m_scratch.data() + offset, messageBytes(m_arrive_count[n] * element_size, "MigrationPlan"), MPI_BYTE, m_neighbors[n],
               kDataTag, m_comm.raw(), &requests[n]);
     offset += m_arrive_count[n] * element_size;
   }
   for (std::size_t n = 0; n < nn; ++n) {
     std::vector<char> &buffer = m_send_buffers[n];
-    buffer.resize(m_leavers[n].size() * element_size);
-    for (std::size_t k = 0; k < m_leavers[n].size(); ++k)
-      std::memcpy(buffer.data() + k * element_size, data + static_cast<std::size_t>(m_leavers[n][k]) * element_size,
-                  element_size);
-    MPI_Isend(buffer.data(), toMpiCount(buffer.size()), MPI_BYTE, m_neighbors[n], kDataTag, m_comm.raw(),
+    packElements(data, element_size, m_leavers[n], buffer);
+    MPI_Isend(buffer.data(), messageBytes(buffer.size(), "MigrationPlan"), MPI_BYTE, m_neighbors[n], kDataTag, m_comm.raw(),
               &requests[nn + n]);
   }
   for (std::size_t k = 0; k < m_keep.size(); ++k)

@@ -7,14 +7,26 @@
 
 using namespace mps;
 
-TEST_CASE("a still block of fluid has its top layer, and only that, on the free surface", "[surface]") {
-  const CaseConfig config = test::smallTank(0.01, 0.1);
+namespace {
+/// 0.1 m of still water in a 0.4 x 0.2 x 0.3 m tank at l0 = 0.01 m, classified as in a step.
+struct StillBlock {
+  CaseConfig config = test::smallTank(0.01, 0.1);
   ParticleSet particles = test::tankParticles(config);
+  StillBlock() {
+    const double l0 = config.spacing;
+    const MpsOperators ops(l0, 2.1 * l0, 4.01 * l0);
+    NeighborList list;
+    buildNeighborList(particles.position(), particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, list);
+    test::classifyAll(particles, ops, list, config.tank_size);
+  }
+};
+} // namespace
+
+TEST_CASE("a still block of fluid has its top layer, and only that, on the free surface", "[surface]") {
+  const StillBlock block;
+  const CaseConfig &config = block.config;
+  const ParticleSet &particles = block.particles;
   const double l0 = config.spacing;
-  const MpsOperators ops(l0, 2.1 * l0, 4.01 * l0);
-  NeighborList list;
-  buildNeighborList(particles.position(), particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, list);
-  test::classifyAll(particles, ops, list, config.tank_size);
   const double top = 0.1 - 0.5 * l0;
   std::size_t top_layer = 0, top_surface = 0, other_surface = 0, fluid = 0;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
@@ -33,13 +45,9 @@ TEST_CASE("a still block of fluid has its top layer, and only that, on the free 
 }
 
 TEST_CASE("wall particles: wet below the water line, surface (P = 0) at and above it", "[surface]") {
-  const CaseConfig config = test::smallTank(0.01, 0.1);
-  ParticleSet particles = test::tankParticles(config);
-  const double l0 = config.spacing;
-  const MpsOperators ops(l0, 2.1 * l0, 4.01 * l0);
-  NeighborList list;
-  buildNeighborList(particles.position(), particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, list);
-  test::classifyAll(particles, ops, list, config.tank_size);
+  const StillBlock block;
+  const CaseConfig &config = block.config;
+  const ParticleSet &particles = block.particles;
   std::size_t wet_below = 0, dry_above = 0, walls_below = 0, walls_above = 0;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
     if (particles.kind()[i] != ParticleKind::Wall) continue;
