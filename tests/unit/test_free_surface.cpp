@@ -46,7 +46,6 @@ TEST_CASE("a still block of fluid has its top layer, and only that, on the free 
 
 TEST_CASE("wall particles: wet below the water line, surface (P = 0) at and above it", "[surface]") {
   const StillBlock block;
-  const CaseConfig &config = block.config;
   const ParticleSet &particles = block.particles;
   std::size_t wet_below = 0, dry_above = 0, walls_below = 0, walls_above = 0;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
