@@ -46,6 +46,8 @@ int run(const std::string &case_file, const mps::Communicator &comm) {
     const mps::CaseConfig config = mps::readCaseConfig(case_file);
     mps::runSimulation(config, comm);
     return 0;
+  } catch (const mps::PetscFailure &e) { // PETSc may fail on one rank only: the others would wait
+    mps::abortAll(e.what());
   } catch (const mps::Error &e) {
     printOnce(comm.rank(), std::string("mpslosh: error: ") + e.what());
     return 1;
@@ -66,10 +68,17 @@ int main(int argc, char **argv) {
     return 1;
   }
   std::string case_file = argv[1];
+  std::string problem;
   try {
-    mps::precheckCaseFile(case_file); // every rank reads the same file and reaches the same verdict
+    mps::precheckCaseFile(case_file);
   } catch (const mps::Error &e) {
-    printOnce(rank, std::string("mpslosh: error: ") + e.what());
+    problem = e.what();
+  }
+  // the ranks agree before any returns, even if the file reads differently on some nodes
+  int failed = problem.empty() ? 0 : 1, any_failed = 0;
+  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (any_failed) {
+    if (failed) std::fprintf(stderr, "mpslosh: error: %s\n", problem.c_str());
     MPI_Finalize();
     return 1;
   }

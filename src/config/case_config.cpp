@@ -45,6 +45,8 @@ void readTankAndFluid(const OptionReader &in, CaseConfig &c) {
     const double depth = in.real("fluid.depth");
     require(depth > 0, "fluid.depth must be positive, got " + str(depth));
     require(depth <= c.tank_size.z, "fluid.depth " + str(depth) + " exceeds tank.height " + str(c.tank_size.z));
+    require(depth < c.tank_size.z, "fluid.depth " + str(depth) + " fills the tank: a free surface is needed "
+                                   "(the PPE has no pressure reference without one)");
     c.fluid_lo = {0, 0, 0};
     c.fluid_hi = {c.tank_size.x, c.tank_size.y, depth};
   } else {

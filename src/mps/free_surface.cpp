@@ -8,8 +8,8 @@ namespace {
 
 /// The mirror image of a point in the tank walls it lies beyond (or is closer than `reach` to).
 struct MirrorPlanes {
-  int axis[3];
-  double plane[3];
+  int axis[3] = {0, 0, 0};
+  double plane[3] = {0, 0, 0};
   int count = 0;
 
   MirrorPlanes(const Vec3 &p, const Vec3 &tank_size, double reach) {
@@ -58,7 +58,8 @@ SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCrite
 
 SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3> &x,
                           const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
-                          const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
+                          const NeighborRows &narrow, const NeighborRows &wide, std::size_t i,
+                          const Vec3 &tank_size) {
   SurfaceState state;
   state.number_density = operators.numberDensity(x, narrow, i); // eq. (4), for the PPE source
   const MirrorPlanes mirror(x[i], tank_size, 0.0);
@@ -66,8 +67,9 @@ SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3>
   const double spacing = operators.spacing();
   double nearest = spacing * spacing;
   bool found = false;
-  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
-    const std::size_t j = narrow.index[k];
+  // the image lies up to sqrt(3) l0 away (corners): search the wide row
+  for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
+    const std::size_t j = wide.index[k];
     if (kind[j] != ParticleKind::Fluid) continue;
     const double d2 = norm2(x[j] - image);
     if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0;

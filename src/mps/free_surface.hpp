@@ -47,6 +47,7 @@ SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCrite
 /// its state; with no fluid particle within l0 of that image it is "dry" and carries P = 0.
 SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3> &x,
                           const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
-                          const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
+                          const NeighborRows &narrow, const NeighborRows &wide, std::size_t i,
+                          const Vec3 &tank_size);
 
 } // namespace mps

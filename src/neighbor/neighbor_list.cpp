@@ -18,6 +18,7 @@ public:
     Vec3 hi = -lo;
     for (const Vec3 &p : positions)
       for (int d = 0; d < 3; ++d) {
+        if (!std::isfinite(p[d])) continue; // binned into cell 0; the step's health check reports it
         lo[d] = std::min(lo[d], p[d]);
         hi[d] = std::max(hi[d], p[d]);
       }
@@ -42,7 +43,10 @@ public:
 
   std::array<int, 3> cellOf(const Vec3 &p) const {
     std::array<int, 3> c{};
-    for (int d = 0; d < 3; ++d) c[d] = std::clamp(static_cast<int>(std::floor((p[d] - m_lo[d]) / m_size)), 0, m_dims[d] - 1);
+    for (int d = 0; d < 3; ++d) {
+      const double f = std::floor((p[d] - m_lo[d]) / m_size);
+      c[d] = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, m_dims[d] - 1.0)) : 0;
+    }
     return c;
   }
   std::size_t flat(const std::array<int, 3> &c) const {

@@ -164,7 +164,8 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscFunctionBeginUser;
   PetscInt local = -1;
   if (m_rhs) PetscCall(VecGetLocalSize(m_rhs, &local));
-  if (local != m_local_rows) { // migration changed the row distribution
+  // migration changed the row distribution somewhere: every rank resets together (collective)
+  if (m_comm.any(local != m_local_rows)) {
     if (m_rhs) PetscCall(KSPReset(m_ksp));
     PetscCall(VecDestroy(&m_rhs));
     PetscCall(VecDestroy(&m_solution));

@@ -94,9 +94,15 @@ StepFigures TimeStepper::advance() {
     ScopedStage stage(m_timers, Stage::Neighbors);
     findNeighbors();
   }
+  bool collided = false;
   {
     ScopedStage stage(m_timers, Stage::Predict);
-    resolveCollisions();
+    collided = resolveCollisions();
+    checkHaloReach();
+  }
+  if (collided) { // collisions moved particles after the lists were built
+    ScopedStage stage(m_timers, Stage::Neighbors);
+    findNeighbors();
   }
   {
     ScopedStage stage(m_timers, Stage::FreeSurface);
@@ -127,11 +133,7 @@ StepFigures TimeStepper::advance() {
     throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
                           " has a non-finite position or velocity");
   const double limit = 0.5 * m_config.skin * m_config.spacing;
-  if (figures.max_displacement > limit)
-    throw SimulationError(at(m_step, m_time) + ": fluid particle " + describeFastest(figures.max_displacement) +
-                          " moved " + std::to_string(figures.max_displacement / m_config.spacing) +
-                          " l0 in one step, more than half the skin (" + std::to_string(0.5 * m_config.skin) +
-                          " l0); reduce time.dt or raise particles.skin");
+  if (figures.max_displacement > limit) throw SimulationError(runawayMessage(m_step, figures.max_displacement));
   return figures;
 }
 
@@ -184,7 +186,7 @@ void TimeStepper::refreshGhostPrediction() {
   m_halo.gather(m_particles.velocity());
 }
 
-void TimeStepper::resolveCollisions() {
+bool TimeStepper::resolveCollisions() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
@@ -194,13 +196,31 @@ void TimeStepper::resolveCollisions() {
     if (m_particles.isFluid(i))
       collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow, i, m_collision,
                                                 m_collision_change[i]);
-  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return;
+  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return false;
   for (std::size_t i = 0; i < owned; ++i) {
     u[i] += m_collision_change[i];
     x[i] += m_config.dt * m_collision_change[i];
   }
   m_halo.gather(x);
   m_halo.gather(u);
+  return true;
+}
+
+void TimeStepper::checkHaloReach() const {
+  // the halo was built at r^n: it holds every neighbour at r* only while no particle has moved
+  // more than half the skin
+  const auto &x = m_particles.position();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (m_particles.isFluid(i)) moved = std::max(moved, norm(x[i] - m_start_position[i]));
+  moved = m_comm.max(moved);
+  if (!(moved <= 0.5 * m_config.skin * m_config.spacing)) throw SimulationError(runawayMessage(m_step + 1, moved));
+}
+
+std::string TimeStepper::runawayMessage(long step, double moved) const {
+  return at(step, step * m_config.dt) + ": fluid particle " + describeFastest(moved) + " moved " +
+         std::to_string(moved / m_config.spacing) + " l0 in one step, more than half the skin (" +
+         std::to_string(0.5 * m_config.skin) + " l0); reduce time.dt or raise particles.skin";
 }
 
 void TimeStepper::detectFreeSurface() {
@@ -219,7 +239,8 @@ void TimeStepper::detectFreeSurface() {
   m_halo.gather(surface);
   for (std::size_t i = 0; i < owned; ++i)
     if (kind[i] == ParticleKind::Wall) {
-      const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, i, m_config.tank_size);
+      const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, m_neighbors.wide, i,
+                                            m_config.tank_size);
       n[i] = s.number_density;
       surface[i] = s.surface;
     }

@@ -58,7 +58,9 @@ private:
   void findNeighbors();
   void predict(const TankKinematics &kinematics);
   void refreshGhostPrediction();
-  void resolveCollisions();
+  bool resolveCollisions(); ///< true when any rank had a collision
+  void checkHaloReach() const;
+  std::string runawayMessage(long step, double moved) const;
   void detectFreeSurface();
   PressureSolveReport solvePressure();
   void updateDummyGradient();

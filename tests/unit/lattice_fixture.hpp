@@ -59,7 +59,8 @@ inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const N
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.kind()[i] == ParticleKind::Wall)
       surface[i] =
-          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, i, tank_size).surface;
+          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size)
+              .surface;
 }
 
 } // namespace mps::test

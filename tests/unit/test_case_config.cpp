@@ -66,6 +66,7 @@ TEST_CASE("bad values are reported with the key that holds them", "[config]") {
   CHECK_THAT(errorOf(kValid + "-tank_length -1"), Catch::Contains("tank.length must be positive"));
   CHECK_THAT(errorOf(kValid + "-tank_length abc"), Catch::Contains("'abc' is not a number"));
   CHECK_THAT(errorOf(kValid + "-fluid_depth 0.6"), Catch::Contains("fluid.depth 0.6 exceeds tank.height"));
+  CHECK_THAT(errorOf(kValid + "-fluid_depth 0.5"), Catch::Contains("fills the tank"));
   CHECK_THAT(errorOf(kValid + "-time_dt 0"), Catch::Contains("time.dt must be positive"));
   CHECK_THAT(errorOf(kValid + "-particles_spacing 0"), Catch::Contains("particles.spacing must be positive"));
   CHECK_THAT(errorOf(kValid + "-probes_P 0,0.175,0.9"), Catch::Contains("probe 'P' at z = 0.9 lies outside the tank"));
