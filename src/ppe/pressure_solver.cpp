@@ -56,6 +56,11 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(KSPSetInitialGuessNonzero(m_ksp, PETSC_TRUE));
   for (const auto &option : kHypreDefaults) PetscCall(setDefaultOption(option[0], option[1]));
   PetscCall(KSPSetFromOptions(m_ksp));
+  PetscInt setup_every = 1;
+  PetscBool set = PETSC_FALSE;
+  PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
+  PetscCheck(setup_every >= 1, m_comm.raw(), PETSC_ERR_ARG_OUTOFRANGE, "-ppe_setup_every must be at least 1");
+  m_setup_every = static_cast<int>(setup_every);
   PetscFunctionReturn(0);
 }
 
@@ -165,7 +170,8 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscInt local = -1;
   if (m_rhs) PetscCall(VecGetLocalSize(m_rhs, &local));
   // migration changed the row distribution somewhere: every rank resets together (collective)
-  if (m_comm.any(local != m_local_rows)) {
+  const bool relayout = m_comm.any(local != m_local_rows);
+  if (relayout) {
     if (m_rhs) PetscCall(KSPReset(m_ksp));
     PetscCall(VecDestroy(&m_rhs));
     PetscCall(VecDestroy(&m_solution));
@@ -182,6 +188,11 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscCall(VecRestoreArray(m_rhs, &b));
   PetscCall(VecRestoreArray(m_solution, &p));
 
+  // the AMG hierarchy of an earlier step preconditions this step's matrix for up to
+  // -ppe_setup_every solves (same rows, nearly the same couplings); 1 = set up every solve
+  const bool reuse = !relayout && m_solves_since_setup > 0 && m_solves_since_setup < m_setup_every;
+  m_solves_since_setup = reuse ? m_solves_since_setup + 1 : 1;
+  PetscCall(KSPSetReusePreconditioner(m_ksp, reuse ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(KSPSetOperators(m_ksp, m_matrix, m_matrix));
   PetscCall(KSPSolve(m_ksp, m_rhs, m_solution));
   PetscCall(KSPGetConvergedReason(m_ksp, &reason));

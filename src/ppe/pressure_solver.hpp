@@ -14,6 +14,7 @@
 // Solver: KSP with options prefix "ppe_", default CG + hypre BoomerAMG with HMIS coarsening,
 // ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5; every -ppe_ksp_*
 // and -ppe_pc_* option overrides these. Each solve starts from the particles' previous pressure.
+// -ppe_setup_every N (default 1) keeps the preconditioner of one step for N solves.
 #include "core/communicator.hpp"
 #include "mps/mps_operators.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -68,6 +69,8 @@ private:
   Vec m_rhs = nullptr, m_solution = nullptr;
   std::int64_t m_row_start = 0, m_local_rows = 0, m_global_rows = 0;
   std::vector<std::int32_t> m_row_particle; ///< local row -> particle index
+  int m_setup_every = 1;         ///< -ppe_setup_every: preconditioner set up every so many solves
+  int m_solves_since_setup = 0;
 };
 
 } // namespace mps
