@@ -10,7 +10,11 @@ namespace mps {
 
 namespace {
 
-/// Uniform bins over the bounding box of the positions; particles sorted by bin.
+/// Uniform bins over the bounding box of the positions; particles sorted by bin. Bins are half
+/// the search radius wide and searched two bins out: 5^3 bins of (r/2)^3 hold 3.7 times the
+/// sphere's volume, against 6.4 times for 3^3 bins of r^3.
+constexpr int kBinsPerRadius = 2;
+
 class CellBins {
 public:
   CellBins(const std::vector<Vec3> &positions, double cell_size) : m_size(cell_size) {
@@ -28,7 +32,7 @@ public:
       m_dims[d] = positions.empty() ? 1 : std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / m_size)) + 1);
       cells *= static_cast<std::size_t>(m_dims[d]);
     }
-    if (cells > 4 * positions.size() + 1000000) throw std::runtime_error("CellBins: particle cloud far too spread out");
+    if (cells > 32 * positions.size() + 1000000) throw std::runtime_error("CellBins: particle cloud far too spread out");
     m_start.assign(cells + 1, 0);
     m_cell_of.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -53,15 +57,16 @@ public:
     return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
   }
 
-  /// Calls visit(j) for every particle in the 27 cells around cell c.
+  /// Calls visit(j) for every particle in the bins within kBinsPerRadius of bin c.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
-    for (int dz = -1; dz <= 1; ++dz) {
+    constexpr int reach = kBinsPerRadius;
+    for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
+      for (int dy = -reach; dy <= reach; ++dy) {
         const int y = c[1] + dy;
         if (y < 0 || y >= m_dims[1]) continue;
-        const int x0 = std::max(0, c[0] - 1), x1 = std::min(m_dims[0] - 1, c[0] + 1);
+        const int x0 = std::max(0, c[0] - reach), x1 = std::min(m_dims[0] - 1, c[0] + reach);
         const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
         for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s]);
       }
@@ -83,13 +88,16 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
                        double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out) {
   if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
-  const CellBins bins(positions, wide_radius);
+  const CellBins bins(positions, wide_radius / kBinsPerRadius);
   const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
   NeighborRows &wide = out.wide, &narrow = out.narrow;
   wide.offset.assign(1, 0);
   narrow.offset.assign(1, 0);
+  const std::size_t wide_guess = wide.index.size(), narrow_guess = narrow.index.size(); // last build's sizes
   wide.index.clear();
   narrow.index.clear();
+  wide.index.reserve(wide_guess + wide_guess / 8);
+  narrow.index.reserve(narrow_guess + narrow_guess / 8);
   for (std::size_t i = 0; i < owned_count; ++i) {
     if (!needs_row || needs_row(i)) {
       const Vec3 &pi = positions[i];
