@@ -75,10 +75,12 @@ int main(int argc, char **argv) {
     problem = e.what();
   }
   // the ranks agree before any returns, even if the file reads differently on some nodes
-  int failed = problem.empty() ? 0 : 1, any_failed = 0;
-  MPI_Allreduce(&failed, &any_failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  if (any_failed) {
-    if (failed) std::fprintf(stderr, "mpslosh: error: %s\n", problem.c_str());
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  int candidate = problem.empty() ? size : rank, reporter = size; // the lowest failing rank reports
+  MPI_Allreduce(&candidate, &reporter, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (reporter < size) {
+    if (rank == reporter) std::fprintf(stderr, "mpslosh: error: %s\n", problem.c_str());
     MPI_Finalize();
     return 1;
   }
