@@ -4,6 +4,10 @@
   check_run.py hydrostatic --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs the case and checks the mean probe pressure over the last half of the run against
       rho g (d - z) within --tolerance (default 3 %), and particles_lost == 0.
+  check_run.py reference --exe build/mpslosh --case cases/sway_kanglee_coarse.yaml --out DIR
+          --reference tests/data/X_probes.csv --run-options "-time_end 0.3"
+      runs the case and compares every probe sample with the stored
+      reference within the tolerance_pa of the reference's .json.
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
       "mpslosh: error: ..." naming the cause.
@@ -95,9 +99,38 @@ def check_errors(args):
     return checks
 
 
+def check_reference(args):
+    os.makedirs(args.out, exist_ok=True)
+    meta = json.load(open(os.path.splitext(args.reference)[0] + ".json"))
+    result = run(args, [args.case, "-output_dir", args.out] + args.extra, timeout=1200)
+    checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
+    if result.returncode != 0:
+        return checks
+    with open(args.reference) as f:
+        reference = list(csv.DictReader(f))
+    with open(os.path.join(args.out, "probes.csv")) as f:
+        mine = list(csv.DictReader(f))
+    checks.append(("same sample count", len(mine) == len(reference), f"{len(mine)} vs {len(reference)}"))
+    worst, where = 0.0, ""
+    for a, b in zip(reference, mine):
+        for name in a:
+            if name == "time":
+                continue
+            d = abs(float(a[name]) - float(b[name]))
+            if d > worst:
+                worst, where = d, f"{name} at t = {a['time']} s"
+    tolerance = meta["tolerance_pa"]
+    print(f"reference: largest difference {worst:.4f} Pa ({where or 'none'}), tolerance {tolerance} Pa, "
+          f"reference from commit {meta['commit']}")
+    checks.append(("probe history matches the reference", worst <= tolerance, f"{worst:.4f} Pa"))
+    return checks
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "errors"])
+    parser.add_argument("mode", choices=["hydrostatic", "errors", "reference"])
+    parser.add_argument("--reference", default=None)
+    parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
     parser.add_argument("--case", required=True)
     parser.add_argument("--out", required=True)
@@ -109,7 +142,9 @@ def main():
     parser.add_argument("--density", type=float, default=1000.0)
     parser.add_argument("--gravity", type=float, default=9.81)
     args = parser.parse_args()
-    checks = check_hydrostatic(args) if args.mode == "hydrostatic" else check_errors(args)
+    args.extra = args.run_options.split()
+    modes = {"hydrostatic": check_hydrostatic, "errors": check_errors, "reference": check_reference}
+    checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")
     failed = sum(1 for _, ok, _ in checks if not ok)

@@ -15,3 +15,11 @@ add_test(NAME regression-np2-bad-input
                  ${MPS_CHECK} errors --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
                  --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/errors)
 set_tests_properties(regression-np2-bad-input PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+
+add_test(NAME regression-np2-sway-vs-np1-reference
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} reference --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/sway_kanglee_coarse.yaml --out ${RUN_DIR}/sway_reference
+                 --reference ${PROJECT_SOURCE_DIR}/tests/data/sway_kanglee_coarse_0.3s_np1_probes.csv
+                 "--run-options=-time_end 0.3")
+set_tests_properties(regression-np2-sway-vs-np1-reference PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
