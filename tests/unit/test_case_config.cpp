@@ -92,7 +92,7 @@ TEST_CASE("a misspelled option is an error, not ignored", "[config]") {
 }
 
 TEST_CASE("the YAML pre-check names file and line", "[config]") {
-  const std::string dir = MPS_TEST_CASES_DIR;
+  const std::string dir = MPS_TEST_DATA_DIR;
   CHECK_NOTHROW(precheckCaseFile(dir + "/valid_case.yaml"));
   const auto keys = flattenYamlKeys(dir + "/valid_case.yaml");
   REQUIRE(keys.size() == 12);
