@@ -7,6 +7,8 @@
 
 #include <mpi.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -50,12 +52,26 @@ struct RunTotals {
   std::int64_t fluid = 0, wall = 0, dummy = 0;
   double wall_time = 0.0;
   double ghosts_mean = 0.0;
+  double imbalance_mean = 0.0; ///< max over mean of the per-rank work, averaged over the steps
 };
+
+/// Peak resident memory of this process in MB (Linux reports ru_maxrss in kB).
+double peakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+/// Work of this rank in the units of the partition weights: fluid 1, wall 0.5.
+double rankWork(const ParticleSet &particles) {
+  return particles.countOwned(ParticleKind::Fluid) + 0.5 * particles.countOwned(ParticleKind::Wall);
+}
 
 void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
                   const RunStatistics &stats, const RunTotals &totals) {
   const double particle_steps = static_cast<double>(totals.fluid) * std::max<long>(1, stats.steps);
   const std::int64_t lost = stepper.particlesOutsideTank();
+  const double peak_rss = comm.max(peakRssMb());
   std::vector<double> stage_seconds;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     stage_seconds.push_back(comm.max(stepper.timers().seconds(static_cast<Stage>(s))));
@@ -84,6 +100,8 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
       << "  \"min_number_density_ratio\": " << stats.min_density_ratio << ",\n"
       << "  \"max_number_density_ratio\": " << stats.max_density_ratio << ",\n"
       << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
+      << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
+      << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
       << "  \"stage_seconds_max_rank\": {";
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     out << (s ? ", " : "") << "\"" << StageTimers::name(static_cast<Stage>(s)) << "\": " << stage_seconds[s];
@@ -114,13 +132,15 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
   const PressureProbes probes(config.probes, config.probe_radius * config.spacing);
   ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, comm);
   RunStatistics stats;
-  double next_probe = 0.0, ghost_sum = 0.0;
+  double next_probe = 0.0, ghost_sum = 0.0, imbalance_sum = 0.0;
   const double loop_started = MPI_Wtime();
   while (stepper.step() < steps) {
     const StepFigures figures = stepper.advance();
     const double courant = figures.max_velocity * config.dt / config.spacing;
     stats.add(figures, courant);
     ghost_sum += comm.sum(stepper.ghostCount()) / comm.size();
+    const double work = rankWork(stepper.particles());
+    imbalance_sum += comm.max(work) / std::max(1e-300, comm.sum(work) / comm.size());
     if (probes.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
       recorder.record(stepper.time(), probes.sample(stepper.particles(), comm));
     if (comm.isRoot() && (stepper.step() % progress_every == 0 || stepper.step() == steps)) {
@@ -135,6 +155,7 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
   }
   totals.wall_time = MPI_Wtime() - started;
   totals.ghosts_mean = stats.steps > 0 ? ghost_sum / stats.steps : 0.0;
+  totals.imbalance_mean = stats.steps > 0 ? imbalance_sum / stats.steps : 1.0;
   writeSummary(config, comm, stepper, stats, totals);
   if (comm.isRoot()) {
     std::printf("mpslosh: done in %s; output in %s (probes.csv, summary.json)\n", clock(totals.wall_time).c_str(),
