@@ -286,7 +286,8 @@ void TimeStepper::correct() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const double dt = m_config.dt, rho = m_config.density;
-  std::vector<Vec3> gradient(m_particles.ownedCount());
+  std::vector<Vec3> &gradient = m_pressure_gradient;
+  gradient.assign(m_particles.ownedCount(), Vec3{});
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (m_particles.isFluid(i))
       gradient[i] = m_operators.pressureGradient(x, m_particles.pressure(), m_particles.kind(), m_neighbors.narrow, i,

@@ -89,6 +89,7 @@ private:
   std::vector<Vec3> m_predicted_velocity;
   std::vector<double> m_rhs;
   std::vector<Vec3> m_collision_change;
+  std::vector<Vec3> m_pressure_gradient; ///< eq. (5) per owned particle, kept to reuse its storage
   std::vector<Vec3> m_dummy_gradient; ///< rho f per owned particle: pressure gradient extrapolated into dummies
   TankKinematics m_kinematics;        ///< of the step being taken
   double m_time = 0.0;
