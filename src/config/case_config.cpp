@@ -154,8 +154,6 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
 
 } // namespace
 
-const char *dofName(Dof dof) { return kDofNames[static_cast<int>(dof)]; }
-
 bool MotionConfig::translates() const {
   return dof[0].amplitude != 0 || dof[1].amplitude != 0 || dof[2].amplitude != 0;
 }

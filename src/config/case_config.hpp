@@ -15,7 +15,6 @@ namespace mps {
 
 enum class Dof { Surge = 0, Sway, Heave, Roll, Pitch, Yaw };
 constexpr int kDofCount = 6;
-const char *dofName(Dof dof);
 
 /// One prescribed degree of freedom: value(t) = amplitude * sin(omega * t + phase).
 struct DofMotion {

@@ -30,7 +30,6 @@ public:
   /// Exclusive prefix sum: the sum of `v` over ranks below this one (0 on rank 0).
   std::int64_t exclusiveScan(std::int64_t v) const;
   bool any(bool v) const;
-  void barrier() const;
 
 private:
   MPI_Comm m_comm;

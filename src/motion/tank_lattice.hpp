@@ -24,10 +24,6 @@ class TankLattice {
 public:
   explicit TankLattice(const CaseConfig &config);
 
-  int wallLayers() const { return m_layers; }
-  double spacing() const { return m_spacing; }
-  /// Interior points per axis.
-  const std::array<int, 3> &interiorCount() const { return m_interior; }
   /// Box of all particle centres, walls included, widened by l0/2.
   Vec3 boundsLow() const;
   Vec3 boundsHigh() const;

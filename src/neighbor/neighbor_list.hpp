@@ -20,10 +20,8 @@ struct NeighborRows {
   std::vector<std::int64_t> offset{0};
   std::vector<std::int32_t> index;
 
-  std::size_t rowCount() const { return offset.size() - 1; }
   std::int64_t begin(std::size_t i) const { return offset[i]; }
   std::int64_t end(std::size_t i) const { return offset[i + 1]; }
-  std::size_t entryCount() const { return index.size(); }
 };
 
 struct NeighborList {

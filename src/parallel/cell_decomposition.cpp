@@ -8,7 +8,7 @@
 namespace mps {
 
 CellDecomposition::CellDecomposition(const Vec3 &lo, const Vec3 &hi, double min_width, int rank, int size)
-    : m_lo(lo), m_hi(hi), m_rank(rank), m_size(size) {
+    : m_lo(lo), m_rank(rank), m_size(size) {
   std::size_t cells = 1;
   for (int d = 0; d < 3; ++d) {
     m_dims[d] = std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / min_width)));
@@ -26,12 +26,6 @@ std::size_t CellDecomposition::cellOf(const Vec3 &p) const {
     c[d] = std::isfinite(f) ? std::clamp(static_cast<int>(std::clamp(f, -1.0, 1e9)), 0, m_dims[d] - 1) : 0;
   }
   return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
-}
-
-bool CellDecomposition::contains(const Vec3 &p) const {
-  for (int d = 0; d < 3; ++d)
-    if (!(p[d] >= m_lo[d] && p[d] <= m_hi[d])) return false;
-  return true;
 }
 
 void CellDecomposition::partitionSlabs(const std::vector<double> &cell_weight) {

@@ -27,7 +27,6 @@ public:
   int ownerOfCell(std::size_t cell) const { return m_owner[cell]; }
   int rank() const { return m_rank; }
   int size() const { return m_size; }
-  bool contains(const Vec3 &p) const; ///< inside the grid's box
 
   /// Assigns cells to ranks: slabs along x with equal total weight (cell_weight per cell).
   void partitionSlabs(const std::vector<double> &cell_weight);
@@ -40,7 +39,7 @@ public:
 private:
   void findNeighborRanks();
 
-  Vec3 m_lo, m_hi;
+  Vec3 m_lo;
   Vec3 m_width;
   std::array<int, 3> m_dims{};
   int m_rank, m_size;

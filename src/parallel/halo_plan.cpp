@@ -16,12 +16,6 @@ constexpr int kDataTag = 702;
 HaloPlan::HaloPlan(const CellDecomposition &decomposition, const Communicator &comm)
     : m_decomposition(decomposition), m_comm(comm) {}
 
-std::size_t HaloPlan::exportCount() const {
-  std::size_t n = 0;
-  for (const auto &e : m_exports) n += e.size();
-  return n;
-}
-
 void HaloPlan::build(const std::vector<Vec3> &positions, std::size_t owned_count) {
   m_owned = owned_count;
   m_neighbors = m_decomposition.neighborRanks();

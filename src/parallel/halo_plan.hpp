@@ -25,7 +25,6 @@ public:
   void build(const std::vector<Vec3> &positions, std::size_t owned_count);
 
   std::size_t ghostCount() const { return m_ghost_total; }
-  std::size_t exportCount() const;
 
   /// Copies owned values of exported particles into the receivers' ghost range.
   /// field.size() must be owned_count + ghostCount().

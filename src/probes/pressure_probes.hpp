@@ -22,7 +22,6 @@ public:
   PressureProbes(const std::vector<Probe> &probes, double radius);
 
   std::size_t count() const { return m_probes.size(); }
-  const std::vector<Probe> &probes() const { return m_probes; }
 
   /// Probe pressures (Pa) from the owned particles of every rank; the same on all ranks.
   std::vector<double> sample(const ParticleSet &particles, const Communicator &comm) const;
