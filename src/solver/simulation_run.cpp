@@ -62,10 +62,8 @@ double peakRssMb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-/// Work of this rank in the units of the partition weights: fluid 1, wall 0.5.
-double rankWork(const ParticleSet &particles) {
-  return particles.countOwned(ParticleKind::Fluid) + 0.5 * particles.countOwned(ParticleKind::Wall);
-}
+/// Work in the units of the partition weights: fluid 1, wall 0.5.
+double work(double fluid, double wall) { return fluid + 0.5 * wall; }
 
 void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
                   const RunStatistics &stats, const RunTotals &totals) {
@@ -133,14 +131,17 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
   ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, comm);
   RunStatistics stats;
   double next_probe = 0.0, ghost_sum = 0.0, imbalance_sum = 0.0;
+  // the global particle counts do not change, so the mean work per rank is known
+  const double mean_work = work(totals.fluid, totals.wall) / comm.size();
   const double loop_started = MPI_Wtime();
   while (stepper.step() < steps) {
     const StepFigures figures = stepper.advance();
     const double courant = figures.max_velocity * config.dt / config.spacing;
     stats.add(figures, courant);
     ghost_sum += comm.sum(stepper.ghostCount()) / comm.size();
-    const double work = rankWork(stepper.particles());
-    imbalance_sum += comm.max(work) / std::max(1e-300, comm.sum(work) / comm.size());
+    const ParticleSet &owned = stepper.particles();
+    imbalance_sum += comm.max(work(owned.countOwned(ParticleKind::Fluid), owned.countOwned(ParticleKind::Wall))) /
+                     std::max(1e-300, mean_work);
     if (probes.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
       recorder.record(stepper.time(), probes.sample(stepper.particles(), comm));
     if (comm.isRoot() && (stepper.step() % progress_every == 0 || stepper.step() == steps)) {
