@@ -9,6 +9,15 @@ using namespace mps;
 namespace {
 constexpr double l0 = 0.01;
 const double re_g = 2.1 * l0, re_l = 4.01 * l0;
+/// A cubic lattice block of (2 half + 1)^3 points with its neighbour lists; c is the centre.
+struct LatticeBlock {
+  std::size_t c = 0;
+  std::vector<Vec3> x;
+  NeighborList list;
+  MpsOperators ops{l0, re_g, re_l};
+  explicit LatticeBlock(int half) : x(test::latticeBlock(l0, half, c)), list(test::neighborsOf(x, re_l, re_g)) {}
+};
+
 } // namespace
 
 TEST_CASE("kernel weight follows eq. (3)", "[kernel]") {
@@ -36,10 +45,11 @@ TEST_CASE("n0 and lambda of the cubic lattice", "[reference]") {
 }
 
 TEST_CASE("Laplacian of quadratic fields is exact in the interior", "[laplacian]") {
-  std::size_t c = 0;
-  const auto x = test::latticeBlock(l0, 6, c);
-  const auto list = test::neighborsOf(x, re_l, re_g);
-  const MpsOperators ops(l0, re_g, re_l);
+  const LatticeBlock block(6);
+  const auto &x = block.x;
+  const auto &list = block.list;
+  const auto &ops = block.ops;
+  const std::size_t c = block.c;
   std::vector<double> phi(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
     phi[i] = 7.0 + x[i].x * x[i].x + 2 * x[i].y * x[i].y - x[i].z * x[i].z + 3 * x[i].x * x[i].y + 5 * x[i].z;
@@ -53,9 +63,10 @@ TEST_CASE("Laplacian of quadratic fields is exact in the interior", "[laplacian]
 }
 
 TEST_CASE("gradient of a linear field is exact in the interior, both forms of eq. (5)", "[gradient]") {
-  std::size_t c = 0;
-  const auto x = test::latticeBlock(l0, 4, c);
-  const auto list = test::neighborsOf(x, re_l, re_g);
+  const LatticeBlock block(4);
+  const auto &x = block.x;
+  const auto &list = block.list;
+  const std::size_t c = block.c;
   std::vector<double> p(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) p[i] = 1000.0 + 3000 * x[i].x - 2000 * x[i].y + 500 * x[i].z;
   const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
@@ -69,10 +80,11 @@ TEST_CASE("gradient of a linear field is exact in the interior, both forms of eq
 }
 
 TEST_CASE("divergence of a linear velocity field is its trace", "[divergence]") {
-  std::size_t c = 0;
-  const auto x = test::latticeBlock(l0, 4, c);
-  const auto list = test::neighborsOf(x, re_l, re_g);
-  const MpsOperators ops(l0, re_g, re_l);
+  const LatticeBlock block(4);
+  const auto &x = block.x;
+  const auto &list = block.list;
+  const auto &ops = block.ops;
+  const std::size_t c = block.c;
   std::vector<Vec3> u(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
     u[i] = {2 * x[i].x + x[i].y, -0.5 * x[i].y + 4 * x[i].z, 1.5 * x[i].z - x[i].x};
@@ -80,10 +92,11 @@ TEST_CASE("divergence of a linear velocity field is its trace", "[divergence]") 
 }
 
 TEST_CASE("number density of an interior lattice point is n0; asymmetry vanishes", "[density]") {
-  std::size_t c = 0;
-  const auto x = test::latticeBlock(l0, 4, c);
-  const auto list = test::neighborsOf(x, re_l, re_g);
-  const MpsOperators ops(l0, re_g, re_l);
+  const LatticeBlock block(4);
+  const auto &x = block.x;
+  const auto &list = block.list;
+  const auto &ops = block.ops;
+  const std::size_t c = block.c;
   CHECK(ops.numberDensity(x, list.narrow, c) == Approx(ops.reference().n0_gradient).epsilon(1e-12));
   CHECK(norm(ops.asymmetry(x, list.narrow, c)) < 1e-9);
 }
