@@ -152,6 +152,19 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   require(m.surface_asymmetry > 0, "mps.surface_asymmetry must be positive");
 }
 
+void readParallel(const OptionReader &in, CaseConfig &c) {
+  BalanceSettings &b = c.balance;
+  const std::string partitioner = in.string("parallel.partitioner", "metis");
+  require(partitioner == "metis" || partitioner == "slabs",
+          "parallel.partitioner must be 'metis' or 'slabs', got '" + partitioner + "'");
+  b.partitioner = partitioner == "slabs" ? Partitioner::Slabs : Partitioner::Metis;
+  b.threshold = in.real("parallel.rebalance_threshold", b.threshold);
+  b.interval = in.integer("parallel.rebalance_interval", static_cast<int>(b.interval));
+  require(b.threshold == 0 || b.threshold > 1, "parallel.rebalance_threshold must be 0 (never) or above 1, got " +
+                                                   str(b.threshold));
+  require(b.interval >= 1, "parallel.rebalance_interval must be at least 1 step");
+}
+
 } // namespace
 
 bool MotionConfig::translates() const {
@@ -173,6 +186,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
   readMotion(in, c);
   readProbes(in, c);
   readOutputAndMps(in, c);
+  readParallel(in, c);
   return c;
 }
 
@@ -218,6 +232,8 @@ std::string toYaml(const CaseConfig &c) {
     << ", collision_distance: " << c.mps.collision_distance << ", collision_restitution: " << c.mps.collision_restitution
     << ", gradient: " << (c.mps.gradient_form == GradientForm::Minimum ? "minimum" : "conservative")
     << ", clamp_negative_pressure: " << (c.mps.clamp_negative_pressure ? "true" : "false") << "}\n";
+  y << "parallel: {partitioner: " << (c.balance.partitioner == Partitioner::Slabs ? "slabs" : "metis")
+    << ", rebalance_threshold: " << c.balance.threshold << ", rebalance_interval: " << c.balance.interval << "}\n";
   return y.str();
 }
 

@@ -74,6 +74,7 @@ struct CaseConfig {
   int progress_every = 0;    ///< steps; 0: about 100 lines per run
 
   MpsParameters mps;
+  BalanceSettings balance; ///< parallel.partitioner, parallel.rebalance_threshold, parallel.rebalance_interval
 
   long stepCount() const;
 };

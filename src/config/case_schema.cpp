@@ -38,6 +38,9 @@ std::vector<CaseKey> buildKeys() {
       {"mps_collision_restitution", "-", "collision model restitution coefficient (default 0.2)"},
       {"mps_gradient", "-", "pressure gradient pair term: conservative (eq. 5, P_i + P_j) or minimum (P_j - min P)"},
       {"mps_clamp_negative_pressure", "-", "true: set negative pressures to 0 after each solve (default true)"},
+      {"parallel_partitioner", "-", "cells to ranks: metis (graph partition, default) or slabs (along x)"},
+      {"parallel_rebalance_threshold", "-", "repartition when max/mean work per rank exceeds this (default 1.1; 0 = never)"},
+      {"parallel_rebalance_interval", "steps", "at least this many steps between repartitions (default 50)"},
   };
   const char *dofs[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const char *units[] = {"m", "m", "m", "deg", "deg", "deg"};
@@ -80,7 +83,7 @@ bool isKnownCaseKey(const std::string &flat_key) {
 }
 
 bool isInCaseSection(const std::string &flat_key) {
-  static const char *sections[] = {"tank_", "fluid_", "particles_", "time_", "motion_", "output_", "mps_", "probes_"};
+  static const char *sections[] = {"tank_", "fluid_", "particles_", "time_", "motion_", "output_", "mps_", "probes_", "parallel_"};
   const std::string key = lower(flat_key);
   if (key == "gravity") return true;
   for (const char *s : sections)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 namespace mps {
@@ -28,20 +27,9 @@ std::size_t CellDecomposition::cellOf(const Vec3 &p) const {
   return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
 }
 
-void CellDecomposition::partitionSlabs(const std::vector<double> &cell_weight) {
-  if (cell_weight.size() != m_owner.size()) throw std::invalid_argument("partitionSlabs: one weight per cell");
-  std::vector<double> slab(m_dims[0], 0.0);
-  for (std::size_t c = 0; c < cell_weight.size(); ++c) slab[c % m_dims[0]] += cell_weight[c];
-  const double total = std::accumulate(slab.begin(), slab.end(), 0.0);
-  std::vector<int> slab_owner(m_dims[0], 0);
-  double below = 0.0;
-  for (int x = 0; x < m_dims[0]; ++x) {
-    // the rank whose share of the total weight contains this slab's midpoint
-    const double mid = below + 0.5 * slab[x];
-    slab_owner[x] = total > 0 ? std::min(m_size - 1, static_cast<int>(mid / total * m_size)) : x * m_size / m_dims[0];
-    below += slab[x];
-  }
-  for (std::size_t c = 0; c < m_owner.size(); ++c) m_owner[c] = slab_owner[c % m_dims[0]];
+void CellDecomposition::assignOwners(std::vector<int> owner) {
+  if (owner.size() != m_owner.size()) throw std::invalid_argument("assignOwners: one owner per cell");
+  m_owner = std::move(owner);
   findNeighborRanks();
 }
 

@@ -5,8 +5,8 @@
 // Because cells are at least the halo width, every neighbour of an owned particle lies in one
 // of the 27 cells around its own: those cells' particles owned elsewhere are the ghosts.
 //
-// The owner map is computed identically on every rank from the same cell weights (no
-// communication). partitionSlabs() cuts the grid along x into contiguous slabs of equal weight.
+// The owner map comes from a partitioner (parallel/cell_partition.hpp) through LoadBalancer,
+// which makes sure every rank holds the same map.
 #include "core/vec3.hpp"
 
 #include <array>
@@ -28,8 +28,8 @@ public:
   int rank() const { return m_rank; }
   int size() const { return m_size; }
 
-  /// Assigns cells to ranks: slabs along x with equal total weight (cell_weight per cell).
-  void partitionSlabs(const std::vector<double> &cell_weight);
+  /// Sets the owner rank of every cell (the same map on every rank) and the neighbour ranks.
+  void assignOwners(std::vector<int> owner);
 
   /// Ranks other than this one that own a cell adjacent to one of this rank's cells (sorted).
   const std::vector<int> &neighborRanks() const { return m_neighbors; }

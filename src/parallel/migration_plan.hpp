@@ -5,8 +5,11 @@
 //   apply(field)      -- for each persistent field: packs the leavers, keeps the stayers in
 //                        order, appends the arrivals (same order for every field);
 //   then ParticleSet::setOwnedCount(ownedAfter()).
-// Ghosts must be dropped before migrating. Particles only move between neighbour ranks in one
-// step; a particle that would jump further is a fatal error (time step far too large).
+// Ghosts must be dropped before migrating. In a time step (Reach::Neighbors) particles only move
+// between neighbour ranks, and a particle that would jump further is a fatal error (time step
+// far too large). After a repartition (Reach::AnyRank) a particle may go to any rank: the
+// counts then travel by one MPI_Alltoall of one number per rank, the particles themselves
+// still point-to-point to the ranks that receive some.
 #include "core/communicator.hpp"
 #include "core/vec3.hpp"
 #include "parallel/cell_decomposition.hpp"
@@ -19,9 +22,11 @@ namespace mps {
 
 class MigrationPlan {
 public:
+  enum class Reach { Neighbors, AnyRank };
+
   MigrationPlan(const CellDecomposition &decomposition, const Communicator &comm);
 
-  void build(const std::vector<Vec3> &positions, std::size_t owned_count);
+  void build(const std::vector<Vec3> &positions, std::size_t owned_count, Reach reach = Reach::Neighbors);
   std::size_t leavingCount() const { return m_leaving; }
   std::size_t arrivingCount() const { return m_arriving; }
   std::size_t ownedAfter() const { return m_keep.size() + m_arriving; }
@@ -37,14 +42,19 @@ private:
   /// Sends the leavers, compacts the stayers to the front of data and receives the arrivals
   /// into m_scratch.
   void exchangeBytes(char *data, std::size_t element_size, std::size_t element_count) const;
+  /// Destination rank of every owned particle; -1 for those that stay.
+  std::vector<int> destinations(const std::vector<Vec3> &positions) const;
+  /// Reach::AnyRank: the peers are the ranks this one sends to or receives from.
+  void findPeers(const std::vector<int> &destination);
+  void sortLeavers(const std::vector<int> &destination, Reach reach);
 
   const CellDecomposition &m_decomposition;
   Communicator m_comm;
   std::size_t m_owned = 0;
-  std::vector<int> m_neighbors;
-  std::vector<std::vector<std::int32_t>> m_leavers; ///< per neighbour
+  std::vector<int> m_neighbors;                     ///< peers of this plan, sorted
+  std::vector<std::vector<std::int32_t>> m_leavers; ///< per peer
   std::vector<std::int32_t> m_keep;                 ///< owned indices that stay, in order
-  std::vector<std::size_t> m_arrive_count;          ///< per neighbour
+  std::vector<std::size_t> m_arrive_count;          ///< per peer
   std::size_t m_leaving = 0, m_arriving = 0;
   mutable std::vector<char> m_scratch;
   mutable std::vector<std::vector<char>> m_send_buffers;

@@ -16,6 +16,8 @@ struct StepFigures {
   double wall_clamps = 0.0;       ///< fluid particles put back inside the tank this step
   int ksp_iterations = 0;
   double ksp_residual = 0.0;
+  double imbalance = 1.0;    ///< max over mean of the work per rank at the step's start
+  bool repartitioned = false; ///< the cells were re-partitioned at the step's start
 };
 
 struct RunStatistics {

@@ -62,9 +62,6 @@ double peakRssMb() {
   return usage.ru_maxrss / 1024.0;
 }
 
-/// Work in the units of the partition weights: fluid 1, wall 0.5.
-double work(double fluid, double wall) { return fluid + 0.5 * wall; }
-
 void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
                   const RunStatistics &stats, const RunTotals &totals) {
   const double particle_steps = static_cast<double>(totals.fluid) * std::max<long>(1, stats.steps);
@@ -99,6 +96,7 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
       << "  \"max_number_density_ratio\": " << stats.max_density_ratio << ",\n"
       << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
       << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
+      << "  \"repartitions\": " << stepper.repartitions() << ",\n"
       << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
       << "  \"stage_seconds_max_rank\": {";
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
@@ -131,17 +129,18 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
   ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, comm);
   RunStatistics stats;
   double next_probe = 0.0, ghost_sum = 0.0, imbalance_sum = 0.0;
-  // the global particle counts do not change, so the mean work per rank is known
-  const double mean_work = work(totals.fluid, totals.wall) / comm.size();
   const double loop_started = MPI_Wtime();
   while (stepper.step() < steps) {
     const StepFigures figures = stepper.advance();
     const double courant = figures.max_velocity * config.dt / config.spacing;
     stats.add(figures, courant);
     ghost_sum += comm.sum(stepper.ghostCount()) / comm.size();
-    const ParticleSet &owned = stepper.particles();
-    imbalance_sum += comm.max(work(owned.countOwned(ParticleKind::Fluid), owned.countOwned(ParticleKind::Wall))) /
-                     std::max(1e-300, mean_work);
+    imbalance_sum += figures.imbalance;
+    if (figures.repartitioned && comm.isRoot()) {
+      std::printf("step %7ld  t = %8.4f s  repartitioned: work max/mean was %.3f (repartition %d)\n", stepper.step(),
+                  stepper.time(), figures.imbalance, stepper.repartitions());
+      std::fflush(stdout);
+    }
     if (probes.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
       recorder.record(stepper.time(), probes.sample(stepper.particles(), comm));
     if (comm.isRoot() && (stepper.step() % progress_every == 0 || stepper.step() == steps)) {

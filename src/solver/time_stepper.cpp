@@ -11,16 +11,6 @@ namespace mps {
 
 namespace {
 
-/// Work weights of the initial partition: fluid and wall particles carry neighbour loops and
-/// PPE rows; dummies only appear as neighbours.
-double partitionWeight(ParticleKind kind) {
-  switch (kind) {
-  case ParticleKind::Fluid: return 1.0;
-  case ParticleKind::Wall: return 0.5;
-  default: return 0.0;
-  }
-}
-
 std::string at(long step, double time) {
   std::ostringstream s;
   s << "step " << step << ", t = " << time << " s";
@@ -37,16 +27,18 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_collision{config.mps.collision_distance * config.spacing, config.mps.collision_restitution},
       m_decomposition(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
-      m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm), m_pressure(m_comm, m_operators) {
+      m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm), m_pressure(m_comm, m_operators) {
   createParticles();
 }
 
 void TimeStepper::createParticles() {
-  std::vector<double> weight(m_decomposition.cellCount(), 0.0);
-  m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
-    weight[m_decomposition.cellOf(p)] += partitionWeight(kind);
+  // every rank walks the whole lattice; each counts the work of every size-th particle
+  std::vector<double> work(m_decomposition.cellCount(), 0.0);
+  const GlobalId ranks = static_cast<GlobalId>(m_comm.size()), rank = static_cast<GlobalId>(m_comm.rank());
+  m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
+    if (id % ranks == rank) work[m_decomposition.cellOf(p)] += particleWork(kind);
   });
-  m_decomposition.partitionSlabs(weight);
+  m_balancer.partition(work, 0);
   m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
     if (m_decomposition.ownerOf(p) == m_comm.rank()) m_particles.addOwned(p, kind, id);
   });
@@ -129,6 +121,8 @@ StepFigures TimeStepper::advance() {
   StepFigures figures = reduceFigures(clamps);
   figures.ksp_iterations = solve.iterations;
   figures.ksp_residual = solve.residual_norm;
+  figures.imbalance = m_imbalance;
+  figures.repartitioned = m_repartitioned;
   if (figures.bad_particle >= 0)
     throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
                           " has a non-finite position or velocity");
@@ -139,10 +133,30 @@ StepFigures TimeStepper::advance() {
 
 void TimeStepper::migrateParticles() {
   m_particles.resizeGhosts(0);
-  m_migration.build(m_particles.position(), m_particles.ownedCount());
+  m_imbalance = m_balancer.measureImbalance(ownedWork());
+  MigrationPlan::Reach reach = MigrationPlan::Reach::Neighbors;
+  m_repartitioned = m_balancer.isDue(m_imbalance, m_step);
+  if (m_repartitioned) {
+    m_balancer.partition(ownedCellWork(), m_step);
+    reach = MigrationPlan::Reach::AnyRank;
+  }
+  m_migration.build(m_particles.position(), m_particles.ownedCount(), reach);
   if (m_comm.sum(static_cast<std::int64_t>(m_migration.leavingCount())) == 0) return;
   m_particles.forEachPersistentField([&](auto &field) { m_migration.apply(field); });
   m_particles.setOwnedCount(m_migration.ownedAfter());
+}
+
+double TimeStepper::ownedWork() const {
+  double work = 0.0;
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) work += particleWork(m_particles.kind()[i]);
+  return work;
+}
+
+std::vector<double> TimeStepper::ownedCellWork() const {
+  std::vector<double> work(m_decomposition.cellCount(), 0.0);
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    work[m_decomposition.cellOf(m_particles.position()[i])] += particleWork(m_particles.kind()[i]);
+  return work;
 }
 
 void TimeStepper::exchangeGhosts() {

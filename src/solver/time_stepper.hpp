@@ -2,7 +2,8 @@
 // TimeStepper: owns this rank's particles and advances them by one MPS step, written as the
 // algorithm reads in Yang, Tang & Wan, sections 2.5-2.6 (see advance()):
 //
-//   1. migrate       particles that left this rank's cells change owner
+//   1. migrate       particles that left this rank's cells change owner (after a repartition
+//                    when the work per rank has drifted apart)
 //   2. halo          ghosts of the neighbour ranks' particles near this rank's cells
 //   3. predict       u* = u^n + dt (nu lap u^n + f),  r* = r^n + dt u*      (eq. 2, explicit part)
 //                    then the collision model keeps particles from overlapping (Lee et al. 2011)
@@ -21,6 +22,7 @@
 #include "neighbor/neighbor_list.hpp"
 #include "parallel/cell_decomposition.hpp"
 #include "parallel/halo_plan.hpp"
+#include "parallel/load_balancer.hpp"
 #include "parallel/migration_plan.hpp"
 #include "particles/particle_set.hpp"
 #include "ppe/pressure_solver.hpp"
@@ -50,10 +52,15 @@ public:
   std::int64_t particlesOutsideTank() const;
   /// Mean ghost count per rank in the last step.
   double ghostCount() const { return static_cast<double>(m_particles.ghostCount()); }
+  /// max over mean of the work per rank at the start of the last step.
+  double imbalance() const { return m_imbalance; }
+  int repartitions() const { return m_balancer.repartitions(); }
 
 private:
   void createParticles();
   void migrateParticles();
+  double ownedWork() const;
+  std::vector<double> ownedCellWork() const;
   void exchangeGhosts();
   void findNeighbors();
   void predict(const TankKinematics &kinematics);
@@ -78,6 +85,7 @@ private:
   FreeSurfaceCriterion m_surface;
   CollisionModel m_collision;
   CellDecomposition m_decomposition;
+  LoadBalancer m_balancer;
   HaloPlan m_halo;
   MigrationPlan m_migration;
   ParticleSet m_particles;
@@ -94,6 +102,8 @@ private:
   TankKinematics m_kinematics;        ///< of the step being taken
   double m_time = 0.0;
   long m_step = 0;
+  double m_imbalance = 1.0;
+  bool m_repartitioned = false;
 };
 
 } // namespace mps

@@ -10,3 +10,6 @@ mps_mpi_test(test_halo_exchange 2 mps_parallel mps_motion mps_neighbor)
 
 add_test(NAME mpi-np3-test_halo_exchange COMMAND ${MPS_MPIRUN} 3 $<TARGET_FILE:test_halo_exchange>)
 set_tests_properties(mpi-np3-test_halo_exchange PROPERTIES LABELS mpi ENVIRONMENT "${MPS_TEST_ENV}" PROCESSORS 2)
+
+add_test(NAME mpi-np4-test_halo_exchange COMMAND ${MPS_MPIRUN} 4 $<TARGET_FILE:test_halo_exchange>)
+set_tests_properties(mpi-np4-test_halo_exchange PROPERTIES LABELS mpi ENVIRONMENT "${MPS_TEST_ENV}" PROCESSORS 2)

@@ -1,10 +1,12 @@
 // Halo and migration on several ranks: after a halo exchange every owned particle sees exactly
 // the neighbours it has in a single-rank build of the same particle set; migration keeps the
-// global count and the set of global ids. Every check is reduced over all ranks.
+// global count and the set of global ids, also after a repartition to any rank. Every check is
+// reduced over all ranks.
 #include "core/communicator.hpp"
 #include "lattice_fixture.hpp"
 #include "parallel/cell_decomposition.hpp"
 #include "parallel/halo_plan.hpp"
+#include "parallel/load_balancer.hpp"
 #include "parallel/migration_plan.hpp"
 
 #include <catch2/catch.hpp>
@@ -23,19 +25,31 @@ struct Distributed {
   TankLattice lattice{config};
   CellDecomposition decomposition{lattice.boundsLow(), lattice.boundsHigh(), 4.51 * config.spacing, comm.rank(),
                                   comm.size()};
+  LoadBalancer balancer;
   ParticleSet owned;
 
-  Distributed() {
-    std::vector<double> weight(decomposition.cellCount(), 0.0);
-    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
-      weight[decomposition.cellOf(p)] += kind == ParticleKind::Fluid ? 1.0 : 0.5;
-    });
-    decomposition.partitionSlabs(weight);
+  explicit Distributed(Partitioner partitioner)
+      : balancer(decomposition, comm, BalanceSettings{partitioner, 1.1, 1}) {
+    // rank 0 gives the work of the whole lattice, the others none: the sum is counted once
+    std::vector<double> work(decomposition.cellCount(), 0.0);
+    if (comm.isRoot())
+      lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+        work[decomposition.cellOf(p)] += particleWork(kind);
+      });
+    balancer.partition(work, 0);
     lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
       if (decomposition.ownerOf(p) == comm.rank()) owned.addOwned(p, kind, id);
     });
   }
+
+  double ownedWork() const {
+    double work = 0.0;
+    for (std::size_t i = 0; i < owned.ownedCount(); ++i) work += particleWork(owned.kind()[i]);
+    return work;
+  }
 };
+
+const char *name(Partitioner p) { return p == Partitioner::Metis ? "metis" : "slabs"; }
 
 /// Jiggles positions deterministically by global id, so the lattice is no longer regular.
 void jiggle(ParticleSet &particles, double amount) {
@@ -50,7 +64,9 @@ bool allRanks(const Communicator &comm, bool ok) { return !comm.any(!ok); }
 } // namespace
 
 TEST_CASE("every owned particle sees the same neighbours as in a single-rank build", "[halo]") {
-  Distributed d;
+  const Partitioner partitioner = GENERATE(Partitioner::Metis, Partitioner::Slabs);
+  INFO("partitioner " << name(partitioner));
+  Distributed d(partitioner);
   REQUIRE(d.comm.size() >= 2);
   jiggle(d.owned, 0.2 * d.config.spacing);
   const double wide = 4.01 * d.config.spacing, narrow = 2.1 * d.config.spacing;
@@ -63,6 +79,11 @@ TEST_CASE("every owned particle sees the same neighbours as in a single-rank bui
   std::map<GlobalId, std::size_t> index_of;
   for (std::size_t i = 0; i < all.ownedCount(); ++i) index_of[all.globalId()[i]] = i;
 
+  // as in a time step: the jiggled particles go to the owners of their cells, then the halo
+  MigrationPlan migration(d.decomposition, d.comm);
+  migration.build(d.owned.position(), d.owned.ownedCount());
+  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
+  d.owned.setOwnedCount(migration.ownedAfter());
   HaloPlan halo(d.decomposition, d.comm);
   halo.build(d.owned.position(), d.owned.ownedCount());
   d.owned.resizeGhosts(halo.ghostCount());
@@ -87,7 +108,9 @@ TEST_CASE("every owned particle sees the same neighbours as in a single-rank bui
 }
 
 TEST_CASE("migration keeps the particle count and the set of global ids", "[migration]") {
-  Distributed d;
+  const Partitioner partitioner = GENERATE(Partitioner::Metis, Partitioner::Slabs);
+  INFO("partitioner " << name(partitioner));
+  Distributed d(partitioner);
   const std::int64_t count = d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount()));
   std::int64_t id_sum = 0;
   for (GlobalId id : d.owned.globalId()) id_sum += id;
@@ -108,6 +131,54 @@ TEST_CASE("migration keeps the particle count and the set of global ids", "[migr
     id_sum_after += d.owned.globalId()[i];
   }
   CHECK(moved > 0);
+  CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == count);
+  CHECK(d.comm.sum(id_sum_after) == id_sum);
+  CHECK(allRanks(d.comm, all_mine));
+}
+
+TEST_CASE("a repartition after the water moved restores the balance and keeps every particle", "[balance]") {
+  Distributed d(Partitioner::Metis);
+  const std::int64_t count = d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount()));
+  std::int64_t id_sum = 0;
+  for (GlobalId id : d.owned.globalId()) id_sum += id;
+  id_sum = d.comm.sum(id_sum);
+  const double balanced = d.balancer.measureImbalance(d.ownedWork());
+  INFO("imbalance after the first partition " << balanced);
+  CHECK(balanced < 1.1);
+
+  // squeeze the water into one corner (x and y halved), as if it had sloshed there
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
+    if (d.owned.isFluid(i)) {
+      d.owned.position()[i].x *= 0.5;
+      d.owned.position()[i].y *= 0.5;
+    }
+  // the old owners take the water first (it moved far: any rank), which unbalances them
+  MigrationPlan migration(d.decomposition, d.comm);
+  migration.build(d.owned.position(), d.owned.ownedCount(), MigrationPlan::Reach::AnyRank);
+  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
+  d.owned.setOwnedCount(migration.ownedAfter());
+  const double drifted_before = d.balancer.measureImbalance(d.ownedWork());
+  CHECK(d.balancer.isDue(drifted_before, 1));
+
+  std::vector<double> work(d.decomposition.cellCount(), 0.0);
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
+    work[d.decomposition.cellOf(d.owned.position()[i])] += particleWork(d.owned.kind()[i]);
+  d.balancer.partition(work, 1);
+  migration.build(d.owned.position(), d.owned.ownedCount(), MigrationPlan::Reach::AnyRank);
+  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
+  d.owned.setOwnedCount(migration.ownedAfter());
+
+  bool all_mine = true;
+  std::int64_t id_sum_after = 0;
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
+    all_mine = all_mine && d.decomposition.ownerOf(d.owned.position()[i]) == d.comm.rank();
+    id_sum_after += d.owned.globalId()[i];
+  }
+  const double rebalanced = d.balancer.measureImbalance(d.ownedWork());
+  INFO("imbalance: " << drifted_before << " after the move, " << rebalanced << " after the repartition");
+  CHECK(drifted_before > 1.2);
+  CHECK(rebalanced < 1.1);
+  CHECK(d.balancer.repartitions() == 1);
   CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == count);
   CHECK(d.comm.sum(id_sum_after) == id_sum);
   CHECK(allRanks(d.comm, all_mine));
