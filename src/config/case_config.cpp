@@ -4,6 +4,7 @@
 #include "config/option_reader.hpp"
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -116,10 +117,34 @@ void readProbes(const OptionReader &in, CaseConfig &c) {
   }
 }
 
+/// "velocity, pressure" (YAML list flattened by PETSc) as names, each checked.
+std::vector<std::string> fieldList(const std::string &text) {
+  static const char *known[] = {"velocity", "pressure", "number_density", "kind", "owner", "id"};
+  std::vector<std::string> fields;
+  std::string item;
+  std::istringstream s(text);
+  while (std::getline(s, item, ',')) {
+    item.erase(0, item.find_first_not_of(" []"));
+    item.erase(item.find_last_not_of(" []") + 1);
+    if (item.empty() || item == "position") continue;
+    require(std::find(std::begin(known), std::end(known), item) != std::end(known),
+            "output.fields: unknown field '" + item + "' (known: position, velocity, pressure, number_density, kind, "
+            "owner, id)");
+    fields.push_back(item);
+  }
+  return fields;
+}
+
 void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   c.output_dir = in.string("output.dir", "out/" + c.case_name);
   c.output_every = in.real("output.every", 0.0);
   c.probe_every = in.real("output.probe_every", 0.0);
+  c.output_fields = fieldList(in.string("output.fields", "velocity,pressure,number_density,kind,owner,id"));
+  c.checkpoint_every = in.real("output.checkpoint_every", 0.0);
+  c.checkpoint_keep = in.integer("output.checkpoint_keep", 2);
+  c.restart = in.string("restart", "");
+  require(c.checkpoint_every >= 0, "output.checkpoint_every must not be negative, got " + str(c.checkpoint_every));
+  require(c.checkpoint_keep >= 1, "output.checkpoint_keep must be at least 1");
   c.probe_radius = in.real("output.probe_radius", 2.1);
   c.progress_every = in.integer("output.progress_every", 0);
   require(c.output_every >= 0, "output.every must not be negative, got " + str(c.output_every));
@@ -224,7 +249,11 @@ std::string toYaml(const CaseConfig &c) {
     y << "probes:\n";
     for (const Probe &p : c.probes) y << "  " << p.name << ": " << v3(p.position) << "\n";
   }
-  y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", probe_every: " << c.probe_every
+  std::string fields = "position";
+  for (const std::string &f : c.output_fields) fields += ", " + f;
+  y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", fields: [" << fields
+    << "], checkpoint_every: " << c.checkpoint_every << ", checkpoint_keep: " << c.checkpoint_keep
+    << ", probe_every: " << c.probe_every
     << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";
   y << "mps: {re_gradient: " << c.mps.re_gradient << ", re_laplacian: " << c.mps.re_laplacian
     << ", gamma: " << c.mps.gamma << ", surface_low: " << c.mps.surface_low << ", surface_high: " << c.mps.surface_high

@@ -69,6 +69,10 @@ struct CaseConfig {
 
   std::string output_dir;
   double output_every = 0.0;
+  std::vector<std::string> output_fields; ///< besides position: velocity, pressure, number_density, kind, owner, id
+  double checkpoint_every = 0.0;          ///< s; 0: only at the end and on SIGTERM/SIGUSR1
+  int checkpoint_keep = 2;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
+  std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
   double probe_every = 0.0;
   double probe_radius = 2.1; ///< l0
   int progress_every = 0;    ///< steps; 0: about 100 lines per run

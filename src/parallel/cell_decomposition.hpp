@@ -25,6 +25,7 @@ public:
   std::size_t cellOf(const Vec3 &p) const; ///< positions outside the box map to the nearest cell
   int ownerOf(const Vec3 &p) const { return m_owner[cellOf(p)]; }
   int ownerOfCell(std::size_t cell) const { return m_owner[cell]; }
+  const std::vector<int> &owners() const { return m_owner; }
   int rank() const { return m_rank; }
   int size() const { return m_size; }
 

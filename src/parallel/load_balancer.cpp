@@ -41,6 +41,13 @@ void LoadBalancer::partition(std::vector<double> local_cell_work, long step) {
   m_last_step = step;
 }
 
+void LoadBalancer::adopt(std::vector<int> owner, int partitions, long last_step, double local_work) {
+  m_decomposition.assignOwners(std::move(owner));
+  m_partitions = partitions;
+  m_last_step = last_step;
+  m_total_work = m_comm.sum(local_work);
+}
+
 std::vector<int> LoadBalancer::ownersOnRoot(const std::vector<double> &cell_weight) const {
   if (m_settings.partitioner == Partitioner::Slabs)
     return partitionSlabs(m_decomposition.dims(), cell_weight, m_comm.size());

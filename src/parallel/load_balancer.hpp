@@ -34,8 +34,13 @@ public:
   /// the total work found by the last partition().
   double measureImbalance(double local_work) const;
   bool isDue(double imbalance, long step) const;
+  /// Takes an owner map and the partition history from a checkpoint (collective: the total
+  /// work is summed from `local_work`).
+  void adopt(std::vector<int> owner, int partitions, long last_step, double local_work);
   /// Partitions after the first one.
   int repartitions() const { return m_partitions > 0 ? m_partitions - 1 : 0; }
+  int partitions() const { return m_partitions; }
+  long lastPartitionStep() const { return m_last_step; }
 
 private:
   std::vector<int> ownersOnRoot(const std::vector<double> &cell_weight) const;

@@ -3,13 +3,31 @@
 #include "core/error.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 namespace mps {
 
-ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm) {
+bool ProbeRecorder::keepRowsUpTo(const std::string &path, double resume_time) {
+  std::ifstream in(path);
+  std::string line, kept;
+  if (!std::getline(in, line)) return false;
+  kept = line + "\n";
+  while (std::getline(in, line))
+    if (!line.empty() && std::strtod(line.c_str(), nullptr) <= resume_time + 1e-9) kept += line + "\n";
+  in.close();
+  m_file = std::fopen(path.c_str(), "w");
+  if (m_file) std::fputs(kept.c_str(), m_file);
+  return true;
+}
+
+ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm,
+                             double resume_time) {
   bool failed = false;
-  if (comm.isRoot()) {
+  if (comm.isRoot() && resume_time >= 0 && keepRowsUpTo(path, resume_time)) {
+    failed = m_file == nullptr;
+  } else if (comm.isRoot()) {
     m_file = std::fopen(path.c_str(), "w");
     failed = m_file == nullptr;
     if (m_file) {

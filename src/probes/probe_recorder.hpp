@@ -1,6 +1,7 @@
 #pragma once
 // ProbeRecorder: appends probe samples to OUTPUT_DIR/probes.csv ("time,<name>,..." in s and Pa),
 // written by rank 0 and flushed after every row, so a run that stops early keeps its history.
+// A restarted run keeps the rows up to its restart time and appends after them.
 #include "config/case_config.hpp"
 #include "core/communicator.hpp"
 
@@ -12,7 +13,10 @@ namespace mps {
 
 class ProbeRecorder {
 public:
-  ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm);
+  /// \param resume_time  negative: a new file; otherwise the rows of an existing file with
+  ///                     time <= resume_time are kept and the new rows follow them
+  ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm,
+                double resume_time = -1.0);
   ~ProbeRecorder();
   ProbeRecorder(const ProbeRecorder &) = delete;
   ProbeRecorder &operator=(const ProbeRecorder &) = delete;
@@ -20,6 +24,9 @@ public:
   void record(double time, const std::vector<double> &pressures);
 
 private:
+  /// Rewrites the file with its header and the rows up to resume_time; false if it is missing.
+  bool keepRowsUpTo(const std::string &path, double resume_time);
+
   std::FILE *m_file = nullptr; ///< open on rank 0 only
 };
 

@@ -2,6 +2,9 @@
 
 #include "core/error.hpp"
 #include "probes/pressure_probes.hpp"
+#include "output/checkpoint_file.hpp"
+#include "output/field_writer.hpp"
+#include "output/xdmf_writer.hpp"
 #include "probes/probe_recorder.hpp"
 #include "solver/time_stepper.hpp"
 
@@ -9,7 +12,9 @@
 
 #include <sys/resource.h>
 
+#include <csignal>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +58,7 @@ struct RunTotals {
   double wall_time = 0.0;
   double ghosts_mean = 0.0;
   double imbalance_mean = 0.0; ///< max over mean of the per-rank work, averaged over the steps
+  bool completed = false;      ///< reached time.end (false: stopped by a signal)
 };
 
 /// Peak resident memory of this process in MB (Linux reports ru_maxrss in kB).
@@ -61,6 +67,56 @@ double peakRssMb() {
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;
 }
+
+/// The signal that asked the run to stop (SIGTERM, SIGUSR1), 0 if none. A signal handler can
+/// only set a flag of static storage: this is mpslosh's one piece of global state.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void onStopSignal(int signal) { g_stop_signal = signal; }
+
+FieldSelection selectFields(const std::vector<std::string> &names) {
+  FieldSelection f{false, false, false, false, false, false};
+  for (const std::string &n : names) {
+    f.velocity = f.velocity || n == "velocity";
+    f.pressure = f.pressure || n == "pressure";
+    f.number_density = f.number_density || n == "number_density";
+    f.kind = f.kind || n == "kind";
+    f.owner = f.owner || n == "owner";
+    f.id = f.id || n == "id";
+  }
+  return f;
+}
+
+/// Running totals of the loop that a checkpoint must carry so that a restarted run continues
+/// its statistics and its sampling clocks.
+struct LoopState {
+  RunStatistics stats;
+  double ghost_sum = 0.0, imbalance_sum = 0.0, earlier_wall_time = 0.0;
+  double next_probe = 0.0, next_output = 0.0, next_checkpoint = 0.0;
+
+  std::vector<double> pack() const {
+    return {static_cast<double>(stats.steps), stats.ksp_iterations_sum, static_cast<double>(stats.ksp_iterations_max),
+            stats.max_velocity, stats.max_courant, stats.min_density_ratio, stats.max_density_ratio,
+            static_cast<double>(stats.wall_clamps), ghost_sum, imbalance_sum, earlier_wall_time, next_probe,
+            next_output, next_checkpoint};
+  }
+  void unpack(const std::vector<double> &v) {
+    if (v.size() != 14) throw ConfigError("-restart: the checkpoint's run totals are not those of this version");
+    stats.steps = static_cast<long>(v[0]);
+    stats.ksp_iterations_sum = v[1];
+    stats.ksp_iterations_max = static_cast<int>(v[2]);
+    stats.max_velocity = v[3];
+    stats.max_courant = v[4];
+    stats.min_density_ratio = v[5];
+    stats.max_density_ratio = v[6];
+    stats.wall_clamps = static_cast<std::int64_t>(v[7]);
+    ghost_sum = v[8];
+    imbalance_sum = v[9];
+    earlier_wall_time = v[10];
+    next_probe = v[11];
+    next_output = v[12];
+    next_checkpoint = v[13];
+  }
+};
 
 void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
                   const RunStatistics &stats, const RunTotals &totals) {
@@ -83,6 +139,7 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
       << "  \"spacing\": " << config.spacing << ",\n"
       << "  \"dt\": " << config.dt << ",\n"
       << "  \"steps\": " << stats.steps << ",\n"
+      << "  \"completed\": " << (totals.completed ? "true" : "false") << ",\n"
       << "  \"simulated_time\": " << stepper.time() << ",\n"
       << "  \"wall_time_s\": " << totals.wall_time << ",\n"
       << "  \"us_per_particle_step\": " << totals.wall_time / particle_steps * 1e6 << ",\n"
@@ -104,64 +161,175 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
   out << "}\n}\n";
 }
 
+/// One run: the time loop and everything it writes. Every member function is collective.
+class SimulationRun {
+public:
+  SimulationRun(const CaseConfig &config, const Communicator &comm)
+      : m_config(config), m_comm(comm), m_started(MPI_Wtime()), m_stepper(config, comm),
+        m_probes(config.probes, config.probe_radius * config.spacing), m_fields(selectFields(config.output_fields)) {
+    m_totals.fluid = m_stepper.globalCount(ParticleKind::Fluid);
+    m_totals.wall = m_stepper.globalCount(ParticleKind::Wall);
+    m_totals.dummy = m_stepper.globalCount(ParticleKind::Dummy);
+    if (config.output_every > 0) {
+      m_writer = std::make_unique<FieldWriter>(config.output_dir, m_fields, m_stepper.operators().reference().n0_gradient,
+                                               comm);
+      if (comm.isRoot()) m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size);
+    }
+    if (!config.restart.empty()) restore();
+    m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, comm,
+                                                 config.restart.empty() ? -1.0 : m_stepper.time());
+  }
+
+  void run();
+
+private:
+  void restore();
+  void announce() const;
+  void afterStep(const StepFigures &figures);
+  void progress(const StepFigures &figures, double courant) const;
+  void writeFields();
+  void checkpoint(const char *why);
+
+  const CaseConfig &m_config;
+  Communicator m_comm;
+  double m_started;
+  TimeStepper m_stepper;
+  PressureProbes m_probes;
+  FieldSelection m_fields;
+  std::unique_ptr<ProbeRecorder> m_recorder;
+  std::unique_ptr<FieldWriter> m_writer;
+  std::unique_ptr<XdmfWriter> m_index; ///< rank 0 only
+  LoopState m_loop;
+  RunTotals m_totals;
+  double m_loop_started = 0.0;
+  long m_first_step = 0;
+};
+
+void SimulationRun::restore() {
+  const std::string path = resolveCheckpoint(m_config.restart);
+  ParticleSet particles;
+  const CheckpointState state = readCheckpoint(path, particles, m_comm);
+  if (state.step > m_config.stepCount())
+    throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
+                      " s, beyond time.end; give a later -time_end");
+  m_loop.unpack(state.totals);
+  m_stepper.restore(std::move(particles), state);
+  if (m_index) m_index->restore(state.step);
+  if (m_comm.isRoot()) {
+    std::printf("mpslosh: restart from %s at step %ld, t = %g s (%s)\n", path.c_str(), state.step, state.time,
+                state.same_layout ? "same ranks and cells" : "re-partitioned for this rank count");
+    std::fflush(stdout);
+  }
+}
+
+void SimulationRun::announce() const {
+  if (!m_comm.isRoot()) return;
+  std::printf("mpslosh: case %s on %d rank%s: %lld fluid, %lld wall, %lld dummy particles; l0 = %g m, dt = %g s, "
+              "%ld steps to t = %g s\n",
+              m_config.case_name.c_str(), m_comm.size(), m_comm.size() > 1 ? "s" : "",
+              static_cast<long long>(m_totals.fluid), static_cast<long long>(m_totals.wall),
+              static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.stepCount(),
+              m_config.time_end);
+  std::fflush(stdout);
+}
+
+void SimulationRun::run() {
+  announce();
+  std::signal(SIGTERM, onStopSignal);
+  std::signal(SIGUSR1, onStopSignal);
+  const long steps = m_config.stepCount();
+  if (m_writer && m_config.restart.empty()) { // the initial state, t = 0
+    writeFields();
+    m_loop.next_output = m_config.output_every;
+  }
+  if (m_config.restart.empty()) m_loop.next_checkpoint = m_config.checkpoint_every;
+  m_loop_started = MPI_Wtime();
+  m_first_step = m_stepper.step();
+  bool stopped = false;
+  while (m_stepper.step() < steps && !stopped) {
+    afterStep(m_stepper.advance());
+    if (m_comm.any(g_stop_signal != 0)) {
+      checkpoint(g_stop_signal == SIGTERM ? "SIGTERM" : "SIGUSR1");
+      stopped = true;
+    }
+  }
+  if (!stopped) checkpoint("end of run");
+  m_totals.completed = !stopped;
+  m_totals.wall_time = m_loop.earlier_wall_time + MPI_Wtime() - m_started;
+  const long run_steps = std::max<long>(1, m_loop.stats.steps);
+  m_totals.ghosts_mean = m_loop.stats.steps > 0 ? m_loop.ghost_sum / run_steps : 0.0;
+  m_totals.imbalance_mean = m_loop.stats.steps > 0 ? m_loop.imbalance_sum / run_steps : 1.0;
+  writeSummary(m_config, m_comm, m_stepper, m_loop.stats, m_totals);
+  if (m_comm.isRoot()) {
+    std::printf("mpslosh: %s in %s; output in %s (probes.csv, summary.json%s, checkpoints/)\n",
+                stopped ? "stopped by a signal; resume with -restart" : "done", clock(m_totals.wall_time).c_str(),
+                m_config.output_dir.c_str(), m_writer ? ", fields.xmf" : "");
+    std::fflush(stdout);
+  }
+}
+
+void SimulationRun::afterStep(const StepFigures &figures) {
+  const double courant = figures.max_velocity * m_config.dt / m_config.spacing;
+  m_loop.stats.add(figures, courant);
+  m_loop.ghost_sum += m_comm.sum(m_stepper.ghostCount()) / m_comm.size();
+  m_loop.imbalance_sum += figures.imbalance;
+  if (figures.repartitioned && m_comm.isRoot()) {
+    std::printf("step %7ld  t = %8.4f s  repartitioned: work max/mean was %.3f (repartition %d)\n", m_stepper.step(),
+                m_stepper.time(), figures.imbalance, m_stepper.repartitions());
+    std::fflush(stdout);
+  }
+  const double t = m_stepper.time(), dt = m_config.dt;
+  if (m_probes.count() > 0 && isDue(t, m_config.probe_every, dt, m_loop.next_probe)) {
+    ScopedStage stage(m_stepper.timers(), Stage::Probes);
+    m_recorder->record(t, m_probes.sample(m_stepper.particles(), m_comm));
+  }
+  if (m_writer && isDue(t, m_config.output_every, dt, m_loop.next_output)) writeFields();
+  if (m_config.checkpoint_every > 0 && isDue(t, m_config.checkpoint_every, dt, m_loop.next_checkpoint))
+    checkpoint("interval");
+  progress(figures, courant);
+}
+
+void SimulationRun::progress(const StepFigures &figures, double courant) const {
+  const long steps = m_config.stepCount(), step = m_stepper.step();
+  const long every = m_config.progress_every > 0 ? m_config.progress_every : std::max(1L, steps / 100);
+  if (!m_comm.isRoot() || (step % every != 0 && step != steps)) return;
+  const double elapsed = MPI_Wtime() - m_loop_started;
+  const double left = elapsed / std::max(1L, step - m_first_step) * (steps - step);
+  std::printf("step %7ld/%ld  t = %8.4f s  dt = %.2e  CFL = %.3f  umax = %6.3f m/s  ksp = %3d (res %.2e)  "
+              "wall %s  left %s\n",
+              step, steps, m_stepper.time(), m_config.dt, courant, figures.max_velocity, figures.ksp_iterations,
+              figures.ksp_residual, clock(elapsed).c_str(), clock(left).c_str());
+  std::fflush(stdout);
+}
+
+void SimulationRun::writeFields() {
+  ScopedStage stage(m_stepper.timers(), Stage::Output);
+  const TankPose pose = m_stepper.pose();
+  const FieldOutputRecord record = m_writer->write(m_stepper.particles(), pose, m_stepper.step(), m_stepper.wallLayout());
+  if (m_index) m_index->add(record, pose);
+}
+
+void SimulationRun::checkpoint(const char *why) {
+  ScopedStage stage(m_stepper.timers(), Stage::Checkpoint);
+  CheckpointState state = m_stepper.checkpointState();
+  LoopState saved = m_loop;
+  saved.earlier_wall_time += MPI_Wtime() - m_started;
+  state.totals = saved.pack();
+  const std::string path = writeCheckpoint(m_config.output_dir, m_stepper.particles(), state, m_comm);
+  if (m_comm.isRoot()) {
+    pruneCheckpoints(m_config.output_dir, m_config.checkpoint_keep);
+    std::printf("mpslosh: checkpoint (%s) at step %ld, t = %g s: %s\n", why, m_stepper.step(), m_stepper.time(),
+                path.c_str());
+    std::fflush(stdout);
+  }
+}
+
 } // namespace
 
 void runSimulation(const CaseConfig &config, const Communicator &comm) {
   createOutputFolder(config, comm);
-  const double started = MPI_Wtime();
-  TimeStepper stepper(config, comm);
-  RunTotals totals;
-  totals.fluid = stepper.globalCount(ParticleKind::Fluid);
-  totals.wall = stepper.globalCount(ParticleKind::Wall);
-  totals.dummy = stepper.globalCount(ParticleKind::Dummy);
-  const long steps = config.stepCount();
-  const long progress_every = config.progress_every > 0 ? config.progress_every : std::max(1L, steps / 100);
-  if (comm.isRoot()) {
-    std::printf("mpslosh: case %s on %d rank%s: %lld fluid, %lld wall, %lld dummy particles; l0 = %g m, dt = %g s, "
-                "%ld steps to t = %g s\n",
-                config.case_name.c_str(), comm.size(), comm.size() > 1 ? "s" : "", static_cast<long long>(totals.fluid),
-                static_cast<long long>(totals.wall), static_cast<long long>(totals.dummy), config.spacing, config.dt,
-                steps, config.time_end);
-    std::fflush(stdout);
-  }
-
-  const PressureProbes probes(config.probes, config.probe_radius * config.spacing);
-  ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, comm);
-  RunStatistics stats;
-  double next_probe = 0.0, ghost_sum = 0.0, imbalance_sum = 0.0;
-  const double loop_started = MPI_Wtime();
-  while (stepper.step() < steps) {
-    const StepFigures figures = stepper.advance();
-    const double courant = figures.max_velocity * config.dt / config.spacing;
-    stats.add(figures, courant);
-    ghost_sum += comm.sum(stepper.ghostCount()) / comm.size();
-    imbalance_sum += figures.imbalance;
-    if (figures.repartitioned && comm.isRoot()) {
-      std::printf("step %7ld  t = %8.4f s  repartitioned: work max/mean was %.3f (repartition %d)\n", stepper.step(),
-                  stepper.time(), figures.imbalance, stepper.repartitions());
-      std::fflush(stdout);
-    }
-    if (probes.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
-      recorder.record(stepper.time(), probes.sample(stepper.particles(), comm));
-    if (comm.isRoot() && (stepper.step() % progress_every == 0 || stepper.step() == steps)) {
-      const double elapsed = MPI_Wtime() - loop_started;
-      const double left = elapsed / stepper.step() * (steps - stepper.step());
-      std::printf("step %7ld/%ld  t = %8.4f s  dt = %.2e  CFL = %.3f  umax = %6.3f m/s  ksp = %3d (res %.2e)  "
-                  "wall %s  left %s\n",
-                  stepper.step(), steps, stepper.time(), config.dt, courant, figures.max_velocity,
-                  figures.ksp_iterations, figures.ksp_residual, clock(elapsed).c_str(), clock(left).c_str());
-      std::fflush(stdout);
-    }
-  }
-  totals.wall_time = MPI_Wtime() - started;
-  totals.ghosts_mean = stats.steps > 0 ? ghost_sum / stats.steps : 0.0;
-  totals.imbalance_mean = stats.steps > 0 ? imbalance_sum / stats.steps : 1.0;
-  writeSummary(config, comm, stepper, stats, totals);
-  if (comm.isRoot()) {
-    std::printf("mpslosh: done in %s; output in %s (probes.csv, summary.json)\n", clock(totals.wall_time).c_str(),
-                config.output_dir.c_str());
-    std::fflush(stdout);
-  }
+  SimulationRun run(config, comm);
+  run.run();
 }
 
 } // namespace mps

@@ -8,7 +8,7 @@ namespace mps {
 
 namespace {
 const char *const kStageNames[] = {"Migrate", "Halo", "Neighbors", "Predict", "FreeSurface", "Pressure", "Correct",
-                                   "Probes"};
+                                   "Probes", "Output", "Checkpoint"};
 constexpr int kStageCount = static_cast<int>(Stage::Count);
 } // namespace
 

@@ -8,7 +8,7 @@
 
 namespace mps {
 
-enum class Stage { Migrate = 0, Halo, Neighbors, Predict, FreeSurface, Pressure, Correct, Probes, Count };
+enum class Stage { Migrate = 0, Halo, Neighbors, Predict, FreeSurface, Pressure, Correct, Probes, Output, Checkpoint, Count };
 
 class StageTimers {
 public:

@@ -146,6 +146,38 @@ void TimeStepper::migrateParticles() {
   m_particles.setOwnedCount(m_migration.ownedAfter());
 }
 
+TankPose TimeStepper::pose() const {
+  const TankKinematics k = m_motion.at(m_time);
+  return TankPose{m_time, k.rotation, k.translation, m_motion.center(), k.euler_angles};
+}
+
+CheckpointState TimeStepper::checkpointState() const {
+  CheckpointState state;
+  state.time = m_time;
+  state.step = m_step;
+  state.partitions = m_balancer.partitions();
+  state.last_partition_step = m_balancer.lastPartitionStep();
+  state.cell_owner = m_decomposition.owners();
+  return state;
+}
+
+void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
+  m_particles = std::move(particles);
+  m_step = state.step;
+  m_time = m_step * m_config.dt;
+  ++m_restores;
+  if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
+    m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step, ownedWork());
+    return; // every rank holds exactly the particles it wrote
+  }
+  m_balancer.partition(ownedCellWork(), m_step);
+  m_migration.build(m_particles.position(), m_particles.ownedCount(), MigrationPlan::Reach::AnyRank);
+  m_particles.forEachPersistentField([&](auto &field) { m_migration.apply(field); });
+  m_particles.setOwnedCount(m_migration.ownedAfter());
+  // the history goes on: this partition counts as one more repartition
+  m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_step, ownedWork());
+}
+
 double TimeStepper::ownedWork() const {
   double work = 0.0;
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) work += particleWork(m_particles.kind()[i]);

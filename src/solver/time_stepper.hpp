@@ -20,6 +20,8 @@
 #include "mps/free_surface.hpp"
 #include "mps/mps_operators.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "output/checkpoint_file.hpp"
+#include "output/field_writer.hpp"
 #include "parallel/cell_decomposition.hpp"
 #include "parallel/halo_plan.hpp"
 #include "parallel/load_balancer.hpp"
@@ -46,6 +48,7 @@ public:
   const ParticleSet &particles() const { return m_particles; }
   const MpsOperators &operators() const { return m_operators; }
   const StageTimers &timers() const { return m_timers; }
+  StageTimers &timers() { return m_timers; } ///< the run loop times its output stages here too
   const TankMotion &motion() const { return m_motion; }
   std::int64_t globalCount(ParticleKind kind) const;
   /// Fluid particles outside the tank (after the wall safety net: 0 unless the run broke).
@@ -54,6 +57,16 @@ public:
   double ghostCount() const { return static_cast<double>(m_particles.ghostCount()); }
   /// max over mean of the work per rank at the start of the last step.
   double imbalance() const { return m_imbalance; }
+  /// The tank's pose at the current time, for the field output.
+  TankPose pose() const;
+  /// Changes whenever the wall particles' order on the ranks changes (repartition, restart).
+  int wallLayout() const { return m_balancer.partitions() + m_restores; }
+
+  /// The state a checkpoint needs besides the particles (the run loop adds its totals).
+  CheckpointState checkpointState() const;
+  /// Continues from a checkpoint: takes its particles (read by readCheckpoint), time, step and,
+  /// on the writer's rank count, its owner map; otherwise partitions anew and migrates.
+  void restore(ParticleSet particles, const CheckpointState &state);
   int repartitions() const { return m_balancer.repartitions(); }
 
 private:
@@ -104,6 +117,7 @@ private:
   long m_step = 0;
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
+  int m_restores = 0;
 };
 
 } // namespace mps

@@ -1,0 +1,166 @@
+#include "output/field_writer.hpp"
+
+#include "core/error.hpp"
+#include "output/hdf5_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+
+namespace mps {
+
+namespace {
+
+/// Owned particles of one kind, as local indices.
+std::vector<std::size_t> ownedOfKind(const ParticleSet &particles, ParticleKind kind) {
+  std::vector<std::size_t> index;
+  for (std::size_t i = 0; i < particles.ownedCount(); ++i)
+    if (particles.kind()[i] == kind) index.push_back(i);
+  return index;
+}
+
+template <class T, class Get> std::vector<T> pick(const std::vector<std::size_t> &index, Get get) {
+  std::vector<T> out;
+  out.reserve(index.size());
+  for (std::size_t i : index) out.push_back(get(i));
+  return out;
+}
+
+std::vector<double> flatten(const std::vector<Vec3> &v) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Vec3 &p : v) out.insert(out.end(), {p.x, p.y, p.z});
+  return out;
+}
+
+/// 0 .. count-1 in this rank's rows of a row dataset of `count` rows in total.
+std::vector<std::int64_t> connectivityRows(const Communicator &comm, std::size_t local) {
+  std::vector<std::int64_t> rows(local);
+  std::iota(rows.begin(), rows.end(), comm.exclusiveScan(static_cast<std::int64_t>(local)));
+  return rows;
+}
+
+} // namespace
+
+std::string outputFileName(const std::string &stem, long step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "fields/%s_%07ld.h5", stem.c_str(), step);
+  return name;
+}
+
+FieldWriter::FieldWriter(const std::string &output_dir, const FieldSelection &fields, double n0,
+                         const Communicator &comm)
+    : m_dir(output_dir), m_fields(fields), m_n0(n0), m_comm(comm) {
+  std::string problem;
+  if (comm.isRoot()) {
+    std::error_code ec;
+    std::filesystem::create_directories(output_dir + "/fields", ec);
+    if (ec) problem = ec.message();
+  }
+  if (comm.any(!problem.empty()))
+    throw Error("cannot create folder '" + output_dir + "/fields'" + (problem.empty() ? "" : ": " + problem));
+}
+
+FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPose &pose, long step, int wall_layout) {
+  if (wall_layout != m_wall_layout) {
+    writeWalls(particles, step);
+    m_wall_layout = wall_layout;
+  }
+  FieldOutputRecord record;
+  record.time = pose.time;
+  record.step = step;
+  record.step_file = outputFileName("step", step);
+  record.walls_file = m_walls_file;
+  record.wall_count = m_wall_count;
+  Hdf5File file(m_dir + "/" + record.step_file, Hdf5File::Mode::Create, m_comm);
+  writeFluid(file, particles, record.bytes);
+  writeWallState(file, particles, record.bytes);
+  file.createGroup("/tank");
+  const Mat3 &r = pose.rotation;
+  file.writeSmall("/tank/rotation", {r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)});
+  file.writeSmall("/tank/translation", {pose.translation.x, pose.translation.y, pose.translation.z});
+  file.writeSmall("/tank/center", {pose.center.x, pose.center.y, pose.center.z});
+  file.writeSmall("/tank/euler_angles", {pose.euler_angles.x, pose.euler_angles.y, pose.euler_angles.z});
+  file.writeSmall("/tank/time", std::vector<double>{pose.time});
+  record.fluid_count = m_fluid_count;
+  return record;
+}
+
+void FieldWriter::writeFluid(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
+  const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
+  const std::size_t n = fluid.size();
+  file.createGroup("/fluid");
+  const std::vector<double> position = flatten(pick<Vec3>(fluid, [&](std::size_t i) { return particles.position()[i]; }));
+  file.writeRows("/fluid/position", position.data(), n, 3);
+  bytes += 24.0 * n;
+  if (m_fields.velocity) {
+    const std::vector<double> v = flatten(pick<Vec3>(fluid, [&](std::size_t i) { return particles.velocity()[i]; }));
+    file.writeRows("/fluid/velocity", v.data(), n, 3);
+    bytes += 24.0 * n;
+  }
+  if (m_fields.pressure) {
+    const auto p = pick<double>(fluid, [&](std::size_t i) { return particles.pressure()[i]; });
+    file.writeRows("/fluid/pressure", p.data(), n);
+    bytes += 8.0 * n;
+  }
+  if (m_fields.number_density) {
+    const auto ratio = pick<double>(fluid, [&](std::size_t i) { return particles.numberDensity()[i] / m_n0; });
+    file.writeRows("/fluid/number_density_ratio", ratio.data(), n);
+    bytes += 8.0 * n;
+  }
+  if (m_fields.kind) {
+    const auto kind = pick<std::uint8_t>(fluid, [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 1 : 0); });
+    file.writeRows("/fluid/kind", kind.data(), n);
+    bytes += 1.0 * n;
+  }
+  if (m_fields.owner) {
+    const std::vector<std::int32_t> owner(n, m_comm.rank());
+    file.writeRows("/fluid/owner", owner.data(), n);
+    bytes += 4.0 * n;
+  }
+  if (m_fields.id) {
+    const auto id = pick<std::int64_t>(fluid, [&](std::size_t i) { return particles.globalId()[i]; });
+    file.writeRows("/fluid/id", id.data(), n);
+    bytes += 8.0 * n;
+  }
+  bytes = m_comm.sum(bytes);
+}
+
+void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
+  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+  const std::size_t n = wall.size();
+  double local = 0.0;
+  file.createGroup("/wall");
+  if (m_fields.pressure) {
+    const auto p = pick<double>(wall, [&](std::size_t i) { return particles.pressure()[i]; });
+    file.writeRows("/wall/pressure", p.data(), n);
+    local += 8.0 * n;
+  }
+  if (m_fields.kind) {
+    const auto kind = pick<std::uint8_t>(wall, [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 3 : 2); });
+    file.writeRows("/wall/kind", kind.data(), n);
+    local += 1.0 * n;
+  }
+  bytes += m_comm.sum(local);
+}
+
+void FieldWriter::writeWalls(const ParticleSet &particles, long step) {
+  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+  m_walls_file = outputFileName("walls", step);
+  Hdf5File file(m_dir + "/" + m_walls_file, Hdf5File::Mode::Create, m_comm);
+  file.createGroup("/wall");
+  const std::vector<double> position = flatten(pick<Vec3>(wall, [&](std::size_t i) { return particles.position()[i]; }));
+  file.writeRows("/wall/position", position.data(), wall.size(), 3);
+  const auto id = pick<std::int64_t>(wall, [&](std::size_t i) { return particles.globalId()[i]; });
+  file.writeRows("/wall/id", id.data(), wall.size());
+  const std::vector<std::int64_t> wall_rows = connectivityRows(m_comm, wall.size());
+  file.writeRows("/wall/connectivity", wall_rows.data(), wall.size());
+  const std::size_t fluid = particles.countOwned(ParticleKind::Fluid);
+  const std::vector<std::int64_t> fluid_rows = connectivityRows(m_comm, fluid);
+  file.createGroup("/fluid");
+  file.writeRows("/fluid/connectivity", fluid_rows.data(), fluid);
+  m_wall_count = m_comm.sum(static_cast<std::int64_t>(wall.size()));
+  m_fluid_count = m_comm.sum(static_cast<std::int64_t>(fluid));
+}
+
+} // namespace mps
