@@ -8,6 +8,7 @@ packages=(
   petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev
   catch2
   libyaml-dev python3 python3-numpy python3-h5py python3-matplotlib
+  paraview python3-paraview xvfb xauth
 )
 
 missing=()

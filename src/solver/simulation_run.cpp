@@ -24,10 +24,34 @@ namespace mps {
 
 namespace {
 
+/// A run from t = 0 into a folder that holds an earlier run's fields and checkpoints removes
+/// them first: a later -restart of this folder must find this run's checkpoints only.
+/// Returns how many files it removed.
+int removeEarlierRun(const std::string &dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  int removed = 0;
+  for (const char *sub : {"checkpoints", "fields"})
+    for (const auto &entry : fs::directory_iterator(fs::path(dir) / sub, ec)) {
+      const std::string name = entry.path().filename().string();
+      const bool ours = entry.path().extension() == ".h5" || name.find(".h5.partial") != std::string::npos;
+      if (ours && (name.rfind("checkpoint_", 0) == 0 || name.rfind("step_", 0) == 0 || name.rfind("walls_", 0) == 0))
+        removed += fs::remove(entry.path(), ec) ? 1 : 0;
+    }
+  for (const char *file : {"fields.xmf", "fields_index.csv"}) removed += fs::remove(fs::path(dir) / file, ec) ? 1 : 0;
+  return removed;
+}
+
 void createOutputFolder(const CaseConfig &config, const Communicator &comm) {
   std::string problem;
   if (comm.isRoot()) {
     std::error_code ec;
+    if (config.restart.empty()) {
+      const int removed = removeEarlierRun(config.output_dir);
+      if (removed > 0)
+        std::printf("mpslosh: removed %d field and checkpoint files of an earlier run in %s\n", removed,
+                    config.output_dir.c_str());
+    }
     std::filesystem::create_directories(config.output_dir, ec);
     if (ec) problem = ec.message();
     std::ofstream resolved(config.output_dir + "/case_resolved.yaml");
@@ -261,9 +285,11 @@ void SimulationRun::run() {
   m_totals.imbalance_mean = m_loop.stats.steps > 0 ? m_loop.imbalance_sum / run_steps : 1.0;
   writeSummary(m_config, m_comm, m_stepper, m_loop.stats, m_totals);
   if (m_comm.isRoot()) {
-    std::printf("mpslosh: %s in %s; output in %s (probes.csv, summary.json%s, checkpoints/)\n",
-                stopped ? "stopped by a signal; resume with -restart" : "done", clock(m_totals.wall_time).c_str(),
-                m_config.output_dir.c_str(), m_writer ? ", fields.xmf" : "");
+    std::printf("mpslosh: %s after %s; output in %s (probes.csv, summary.json%s, checkpoints/)\n",
+                stopped ? "stopped by a signal" : "done", clock(m_totals.wall_time).c_str(), m_config.output_dir.c_str(),
+                m_writer ? ", fields.xmf" : "");
+    if (stopped) std::printf("mpslosh: continue with: mpslosh %s -restart %s\n", m_config.case_file.c_str(),
+                             m_config.output_dir.c_str());
     std::fflush(stdout);
   }
 }

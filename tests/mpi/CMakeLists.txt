@@ -13,3 +13,5 @@ set_tests_properties(mpi-np3-test_halo_exchange PROPERTIES LABELS mpi ENVIRONMEN
 
 add_test(NAME mpi-np4-test_halo_exchange COMMAND ${MPS_MPIRUN} 4 $<TARGET_FILE:test_halo_exchange>)
 set_tests_properties(mpi-np4-test_halo_exchange PROPERTIES LABELS mpi ENVIRONMENT "${MPS_TEST_ENV}" PROCESSORS 2)
+
+mps_mpi_test(test_field_output 2 mps_output mps_parallel mps_motion)

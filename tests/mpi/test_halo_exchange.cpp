@@ -3,7 +3,7 @@
 // global count and the set of global ids, also after a repartition to any rank. Every check is
 // reduced over all ranks.
 #include "core/communicator.hpp"
-#include "lattice_fixture.hpp"
+#include "distributed_fixture.hpp"
 #include "parallel/cell_decomposition.hpp"
 #include "parallel/halo_plan.hpp"
 #include "parallel/load_balancer.hpp"
@@ -16,38 +16,9 @@
 #include <set>
 
 using namespace mps;
+using mps::test::Distributed;
 
 namespace {
-
-struct Distributed {
-  CaseConfig config = test::smallTank(0.01, 0.12);
-  Communicator comm{MPI_COMM_WORLD};
-  TankLattice lattice{config};
-  CellDecomposition decomposition{lattice.boundsLow(), lattice.boundsHigh(), 4.51 * config.spacing, comm.rank(),
-                                  comm.size()};
-  LoadBalancer balancer;
-  ParticleSet owned;
-
-  explicit Distributed(Partitioner partitioner)
-      : balancer(decomposition, comm, BalanceSettings{partitioner, 1.1, 1}) {
-    // rank 0 gives the work of the whole lattice, the others none: the sum is counted once
-    std::vector<double> work(decomposition.cellCount(), 0.0);
-    if (comm.isRoot())
-      lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
-        work[decomposition.cellOf(p)] += particleWork(kind);
-      });
-    balancer.partition(work, 0);
-    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
-      if (decomposition.ownerOf(p) == comm.rank()) owned.addOwned(p, kind, id);
-    });
-  }
-
-  double ownedWork() const {
-    double work = 0.0;
-    for (std::size_t i = 0; i < owned.ownedCount(); ++i) work += particleWork(owned.kind()[i]);
-    return work;
-  }
-};
 
 const char *name(Partitioner p) { return p == Partitioner::Metis ? "metis" : "slabs"; }
 

@@ -23,3 +23,23 @@ add_test(NAME regression-np2-sway-vs-np1-reference
                  --reference ${PROJECT_SOURCE_DIR}/tests/data/sway_kanglee_coarse_0.3s_np1_probes.csv
                  "--run-options=-time_end 0.3")
 set_tests_properties(regression-np2-sway-vs-np1-reference PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+
+# Output: HDF5 + XDMF checked against each other, read by ParaView, restart and signals
+# (scripts/check_output.py needs Debian's python3 with numpy and h5py).
+set(MPS_OUTPUT_CHECK /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_output.py)
+set(MPS_OUTPUT_ARGS --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                    --case ${PROJECT_SOURCE_DIR}/cases/sway_kanglee_coarse.yaml)
+foreach(mode xdmf restart signal)
+  add_test(NAME regression-np2-output-${mode}
+           COMMAND ${MPS_OUTPUT_CHECK} ${mode} ${MPS_OUTPUT_ARGS} --out ${RUN_DIR}/output_${mode})
+  set_tests_properties(regression-np2-output-${mode} PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+endforeach()
+find_program(MPS_PVPYTHON pvpython)
+if(MPS_PVPYTHON)
+  add_test(NAME regression-np2-output-paraview
+           COMMAND ${MPS_OUTPUT_CHECK} paraview ${MPS_OUTPUT_ARGS} --pvpython ${MPS_PVPYTHON}
+                   --out ${RUN_DIR}/output_paraview)
+  set_tests_properties(regression-np2-output-paraview PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+else()
+  message(STATUS "pvpython not found: the ParaView reader test is left out (scripts/install-deps.sh installs it)")
+endif()

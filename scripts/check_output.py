@@ -1,0 +1,229 @@
+#!/usr/bin/python3
+"""Regression checks of mpslosh's output: HDF5 + XDMF, a real reader, restart and signals.
+
+Needs numpy and h5py: run with Debian's /usr/bin/python3 (python3-numpy, python3-h5py).
+
+  check_output.py xdmf --out DIR [run options]
+      runs the case, then checks fields.xmf against the HDF5 files: valid XML, one time step
+      per line of fields_index.csv, increasing times, and every referenced dataset exists with
+      the stated dimensions and number type.
+  check_output.py paraview --out DIR
+      runs the case, opens fields.xmf with ParaView (pvpython scripts/paraview_read.py) and
+      compares its point counts and pressure range of the last step with the HDF5 data and
+      summary.json.
+  check_output.py restart --out DIR
+      runs 0 -> T, then 0 -> T/2 and a restart -> T into one folder, on --ranks ranks: the
+      final particle states must be bitwise equal and the probe histories identical; then a
+      restart of the T/2 checkpoint on 1 rank -> T must agree within --tolerance-pa.
+  check_output.py signal --out DIR
+      starts a long run, sends SIGUSR1 to mpirun after the first progress lines: the run must
+      write a checkpoint, say so, exit 0 with "completed": false; a restart then finishes it.
+Common: --exe, --case, --mpirun, --ranks, --time-end (T). Last line: "N passed, M failed".
+"""
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+NUMBER_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", "8"): np.int64,
+                ("Int", "4"): np.int32, ("UChar", "1"): np.uint8}
+
+
+def command(args, ranks, extra):
+    return [args.mpirun, "-np", str(ranks), args.exe, args.case] + extra
+
+
+def run(args, extra, ranks=None, timeout=900):
+    cmd = command(args, ranks or args.ranks, extra)
+    print("+ " + " ".join(cmd), flush=True)
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
+    if result.returncode != 0:
+        sys.stdout.write(result.stdout[-1500:] + result.stderr[-1500:])
+    return result
+
+
+def latest_checkpoint(folder):
+    names = sorted(n for n in os.listdir(os.path.join(folder, "checkpoints")) if n.endswith(".h5"))
+    return os.path.join(folder, "checkpoints", names[-1])
+
+
+def particle_state(path):
+    with h5py.File(path, "r") as f:
+        g = f["particles"]
+        order = np.argsort(g["id"][:])
+        return {k: g[k][:][order] for k in ("id", "position", "velocity", "pressure", "kind")}
+
+
+def probes(folder):
+    return np.loadtxt(os.path.join(folder, "probes.csv"), delimiter=",", skiprows=1, ndmin=2)
+
+
+def check_xdmf_file(folder):
+    """Every HDF5 DataItem of fields.xmf exists with its dimensions and type."""
+    checks = []
+    root = ET.parse(os.path.join(folder, "fields.xmf")).getroot()  # raises on invalid XML
+    steps = root.findall("./Domain/Grid/Grid")
+    with open(os.path.join(folder, "fields_index.csv")) as f:
+        index_rows = len(f.readlines()) - 1
+    times = [float(s.find("Time").get("Value")) for s in steps]
+    checks.append(("one XDMF time step per index line", len(steps) == index_rows > 0, f"{len(steps)} vs {index_rows}"))
+    checks.append(("times increase", all(b > a for a, b in zip(times, times[1:])), str(times[:5])))
+    bad, items = [], 0
+    for item in root.iter("DataItem"):
+        if item.get("Format") != "HDF":
+            continue
+        items += 1
+        file_name, dataset = item.text.strip().split(":")
+        dims = tuple(int(d) for d in item.get("Dimensions").split())
+        expected = NUMBER_TYPES[(item.get("NumberType"), item.get("Precision"))]
+        path = os.path.join(folder, file_name)  # relative to the .xmf
+        if not os.path.exists(path):
+            bad.append(f"{file_name} missing")
+            continue
+        with h5py.File(path, "r") as h5:
+            if dataset not in h5:
+                bad.append(f"{item.text} missing")
+            elif h5[dataset].shape != dims or h5[dataset].dtype != expected:
+                bad.append(f"{item.text}: {h5[dataset].shape} {h5[dataset].dtype}, XDMF says {dims} {expected}")
+    print(f"xdmf: {len(steps)} time steps, {items} HDF5 data items checked, {len(bad)} bad")
+    checks.append(("every HDF5 data item exists with its dimensions and type", items > 0 and not bad, "; ".join(bad[:3])))
+    return checks
+
+
+def check_xdmf(args):
+    result = run(args, ["-output_dir", args.out, "-time_end", str(args.time_end), "-output_every", str(args.every)])
+    checks = [("run exits 0", result.returncode == 0, result.stderr[-300:])]
+    return checks + check_xdmf_file(args.out) if result.returncode == 0 else checks
+
+
+def check_paraview(args):
+    result = run(args, ["-output_dir", args.out, "-time_end", str(args.time_end), "-output_every", str(args.every)])
+    checks = [("run exits 0", result.returncode == 0, result.stderr[-300:])]
+    if result.returncode != 0:
+        return checks
+    reader = os.path.join(os.path.dirname(os.path.abspath(__file__)), "paraview_read.py")
+    seen = None
+    for attempt in range(2):  # platform notes: the reader very rarely fails to start; once more
+        pv = subprocess.run([args.pvpython, reader, args.out], capture_output=True, text=True, timeout=300)
+        lines = [l for l in pv.stdout.splitlines() if l.startswith("{")]
+        if pv.returncode == 0 and lines:
+            seen = json.loads(lines[-1])
+            break
+    checks.append(("pvpython reads fields.xmf", seen is not None, pv.stderr[-300:]))
+    if seen is None:
+        return checks
+    summary = json.load(open(os.path.join(args.out, "summary.json")))
+    last = [l.split(",") for l in open(os.path.join(args.out, "fields_index.csv")).read().splitlines()[1:]][-1]
+    with h5py.File(os.path.join(args.out, last[2]), "r") as h5:
+        p_fluid, p_wall = h5["/fluid/pressure"][:], h5["/wall/pressure"][:]
+    fluid, wall = seen["leaves"][0], seen["leaves"][1]
+    print(f"paraview: {seen['times']} times, last t = {seen['last_time']}; fluid {fluid['points']} points, "
+          f"P in [{fluid['pressure_range'][0]:.3f}, {fluid['pressure_range'][1]:.3f}] Pa; wall {wall['points']} points; "
+          f"HDF5: fluid P in [{p_fluid.min():.3f}, {p_fluid.max():.3f}] Pa; summary: {summary['fluid_particles']} fluid")
+    checks.append(("ParaView's fluid points = summary's fluid_particles", fluid["points"] == summary["fluid_particles"],
+                   f"{fluid['points']} vs {summary['fluid_particles']}"))
+    checks.append(("ParaView's wall points = wall_pressure_particles", wall["points"] == summary["wall_pressure_particles"],
+                   f"{wall['points']} vs {summary['wall_pressure_particles']}"))
+    checks.append(("ParaView's last time = the last output", abs(seen["last_time"] - float(last[0])) < 1e-9,
+                   f"{seen['last_time']} vs {last[0]}"))
+    same = np.allclose(fluid["pressure_range"], [p_fluid.min(), p_fluid.max()], rtol=0, atol=1e-9)
+    checks.append(("ParaView's fluid pressure range = the HDF5 data's", same, str(fluid["pressure_range"])))
+    return checks
+
+
+def check_restart(args):
+    T, half = args.time_end, args.time_end / 2
+    full, split, moved = (os.path.join(args.out, n) for n in ("full", "split", "to_one_rank"))
+    checks = []
+    r1 = run(args, ["-output_dir", full, "-time_end", str(T)])
+    r2 = run(args, ["-output_dir", split, "-time_end", str(half)])
+    half_checkpoint = latest_checkpoint(split) if r2.returncode == 0 else None
+    r3 = run(args, ["-output_dir", split, "-time_end", str(T), "-restart", split])
+    r4 = run(args, ["-output_dir", moved, "-time_end", str(T), "-restart", half_checkpoint or split], ranks=1)
+    ok = all(r.returncode == 0 for r in (r1, r2, r3, r4))
+    checks.append(("all four runs exit 0", ok, ""))
+    if not ok:
+        return checks
+    checks.append(("the restart says where it continues", "mpslosh: restart from" in r3.stdout, r3.stdout[:300]))
+    a, b, c = (particle_state(latest_checkpoint(d)) for d in (full, split, moved))
+    differing = [k for k in a if not np.array_equal(a[k], b[k])]
+    print(f"restart on {args.ranks} ranks: fields differing bitwise from the uninterrupted run: {differing or 'none'}")
+    checks.append(("same ranks: final particle state bitwise equal", not differing, str(differing)))
+    pa, pb, pc = probes(full), probes(split), probes(moved)
+    checks.append(("same ranks: probe history identical", pa.shape == pb.shape and np.array_equal(pa, pb),
+                   f"{pa.shape} vs {pb.shape}"))
+    tail = pa[pa[:, 0] > half + 1e-9]
+    dp = float(np.max(np.abs(tail[:, 1:] - pc[:, 1:]))) if tail.shape == pc.shape else float("inf")
+    dx = float(np.max(np.abs(a["position"] - c["position"])))
+    print(f"restart {args.ranks} -> 1 rank: max probe difference {dp:.4f} Pa, max position difference {dx:.3e} m")
+    checks.append((f"{args.ranks} -> 1 rank: probes within {args.tolerance_pa} Pa", dp <= args.tolerance_pa, f"{dp}"))
+    checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
+    summary = json.load(open(os.path.join(split, "summary.json")))
+    checks.append(("the summary counts all steps", summary["steps"] == round(T / summary["dt"]), str(summary["steps"])))
+    return checks
+
+
+def check_signal(args):
+    out = args.out
+    cmd = command(args, args.ranks, ["-output_dir", out, "-time_end", "100", "-output_progress_every", "1"])
+    print("+ " + " ".join(cmd), flush=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    started = time.time()
+    lines = []
+    while time.time() - started < 300:  # wait for a few steps
+        line = proc.stdout.readline()
+        lines.append(line)
+        if line.startswith("step") and "/" in line and int(line.split()[1].split("/")[0]) >= 5:
+            break
+    proc.send_signal(signal.SIGUSR1)
+    try:
+        stdout, stderr = proc.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return [("the run stops after SIGUSR1", False, "still running after 300 s")]
+    stdout = "".join(lines) + stdout
+    checks = [("exit status 0 after SIGUSR1", proc.returncode == 0, stderr[-300:]),
+              ("it says it wrote a checkpoint for SIGUSR1", "checkpoint (SIGUSR1)" in stdout, stdout[-300:])]
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    checks.append(("summary says not completed", summary.get("completed") is False, str(summary.get("completed"))))
+    stopped_step = summary["steps"]
+    resumed = run(args, ["-output_dir", out, "-time_end", str((stopped_step + 3) * summary["dt"]), "-restart", out])
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    print(f"signal: stopped at step {stopped_step}, resumed to step {summary['steps']}")
+    checks.append(("the restart finishes the run", resumed.returncode == 0 and summary["completed"] is True, ""))
+    return checks
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("mode", choices=["xdmf", "paraview", "restart", "signal"])
+    parser.add_argument("--exe", required=True)
+    parser.add_argument("--case", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--mpirun", default="mpirun")
+    parser.add_argument("--pvpython", default="pvpython")
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--time-end", type=float, default=0.1)
+    parser.add_argument("--every", type=float, default=0.02, help="output.every of the xdmf/paraview runs")
+    parser.add_argument("--tolerance-pa", type=float, default=0.5)
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    checks = {"xdmf": check_xdmf, "paraview": check_paraview, "restart": check_restart, "signal": check_signal}[args.mode](args)
+    failed = 0
+    for name, ok, detail in checks:
+        print(f"{'PASS' if ok else 'FAIL'}: {name}" + ("" if ok else f" ({detail})"))
+        failed += not ok
+    print(f"{len(checks) - failed} passed, {failed} failed")
+    sys.exit(1 if failed else 0)
+
+
+main()

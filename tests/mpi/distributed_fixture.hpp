@@ -1,0 +1,41 @@
+#pragma once
+// A small tank's particles spread over the ranks of MPI_COMM_WORLD as a run spreads them:
+// cells partitioned by LoadBalancer, each rank owning the particles in its cells.
+#include "core/communicator.hpp"
+#include "lattice_fixture.hpp"
+#include "parallel/cell_decomposition.hpp"
+#include "parallel/load_balancer.hpp"
+
+namespace mps::test {
+
+struct Distributed {
+  CaseConfig config = smallTank(0.01, 0.12);
+  Communicator comm{MPI_COMM_WORLD};
+  TankLattice lattice{config};
+  CellDecomposition decomposition{lattice.boundsLow(), lattice.boundsHigh(), 4.51 * config.spacing, comm.rank(),
+                                  comm.size()};
+  LoadBalancer balancer;
+  ParticleSet owned;
+
+  explicit Distributed(Partitioner partitioner)
+      : balancer(decomposition, comm, BalanceSettings{partitioner, 1.1, 1}) {
+    // rank 0 gives the work of the whole lattice, the others none: the sum is counted once
+    std::vector<double> work(decomposition.cellCount(), 0.0);
+    if (comm.isRoot())
+      lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+        work[decomposition.cellOf(p)] += particleWork(kind);
+      });
+    balancer.partition(work, 0);
+    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
+      if (decomposition.ownerOf(p) == comm.rank()) owned.addOwned(p, kind, id);
+    });
+  }
+
+  double ownedWork() const {
+    double work = 0.0;
+    for (std::size_t i = 0; i < owned.ownedCount(); ++i) work += particleWork(owned.kind()[i]);
+    return work;
+  }
+};
+
+} // namespace mps::test

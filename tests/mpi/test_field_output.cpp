@@ -1,0 +1,145 @@
+// Field output and checkpoints on several ranks: what FieldWriter wrote, read back with HDF5,
+// equals the particles in memory (counts, ids unique and complete, positions and pressures by
+// id, owner ranks); a checkpoint read back on the same ranks gives every rank exactly its
+// particles in the same order. Every check is reduced over all ranks.
+#include "distributed_fixture.hpp"
+#include "output/checkpoint_file.hpp"
+#include "output/field_writer.hpp"
+#include "output/hdf5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+using namespace mps;
+using mps::test::Distributed;
+
+namespace {
+
+bool allRanks(const Communicator &comm, bool ok) { return !comm.any(!ok); }
+
+/// Gives every particle values that tell it apart: pressure, velocity, density and surface by id.
+void markById(ParticleSet &particles, double n0) {
+  for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
+    const double id = static_cast<double>(particles.globalId()[i]);
+    particles.pressure()[i] = 1000.0 + id;
+    particles.velocity()[i] = {std::sin(id), std::cos(id), 0.001 * id};
+    particles.numberDensity()[i] = n0 * (0.9 + 1e-6 * id);
+    particles.surface()[i] = static_cast<std::uint8_t>(particles.globalId()[i] % 3 == 0);
+    particles.position()[i] += 1e-4 * Vec3{std::sin(3 * id), std::cos(5 * id), std::sin(7 * id)};
+  }
+}
+
+std::string scratchFolder(const Communicator &comm, const char *name) {
+  const std::string dir = std::string(name) + "_np" + std::to_string(comm.size());
+  if (comm.isRoot()) {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  comm.any(false); // the folder exists before any rank goes on
+  return dir;
+}
+
+} // namespace
+
+TEST_CASE("the HDF5 fields read back equal the particles in memory", "[output]") {
+  Distributed d(Partitioner::Metis);
+  REQUIRE(d.comm.size() >= 2);
+  const double n0 = 30.0;
+  markById(d.owned, n0);
+  const std::string dir = scratchFolder(d.comm, "field_output");
+  FieldWriter writer(dir, FieldSelection{}, n0, d.comm);
+  TankPose pose;
+  pose.time = 0.25;
+  const FieldOutputRecord record = writer.write(d.owned, pose, 7, 0);
+
+  std::map<GlobalId, std::size_t> mine; // owned fluid particles of this rank by id
+  std::int64_t walls = 0;
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
+    if (d.owned.isFluid(i)) mine[d.owned.globalId()[i]] = i;
+    walls += d.owned.kind()[i] == ParticleKind::Wall;
+  }
+  const std::int64_t fluid_total = d.comm.sum(static_cast<std::int64_t>(mine.size()));
+  const std::int64_t wall_total = d.comm.sum(walls);
+  CHECK(record.fluid_count == fluid_total);
+  CHECK(record.wall_count == wall_total);
+  CHECK(record.bytes > 0);
+
+  Hdf5File file(dir + "/" + record.step_file, Hdf5File::Mode::Read, d.comm);
+  const std::int64_t rows = file.rowCount("/fluid/id");
+  std::vector<std::int64_t> id;
+  std::vector<double> position, pressure, ratio;
+  std::vector<std::int32_t> owner;
+  file.readRows("/fluid/id", 0, rows, id);
+  file.readRows("/fluid/position", 0, rows, position, 3);
+  file.readRows("/fluid/pressure", 0, rows, pressure);
+  file.readRows("/fluid/number_density_ratio", 0, rows, ratio);
+  file.readRows("/fluid/owner", 0, rows, owner);
+  CHECK(rows == fluid_total);
+
+  // every fluid id of the lattice exactly once
+  std::set<GlobalId> expected, found(id.begin(), id.end());
+  d.lattice.forEachParticle([&](const Vec3 &, ParticleKind kind, GlobalId g) {
+    if (kind == ParticleKind::Fluid) expected.insert(g);
+  });
+  CHECK(allRanks(d.comm, found.size() == id.size()));
+  CHECK(allRanks(d.comm, found == expected));
+
+  // this rank's particles, found by id, hold exactly the values in memory
+  std::size_t matched = 0, wrong = 0;
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const auto it = mine.find(id[r]);
+    if (it == mine.end()) continue;
+    ++matched;
+    const std::size_t i = it->second;
+    const Vec3 &p = d.owned.position()[i];
+    const bool same = position[3 * r] == p.x && position[3 * r + 1] == p.y && position[3 * r + 2] == p.z &&
+                      pressure[r] == d.owned.pressure()[i] && owner[r] == d.comm.rank() &&
+                      std::abs(ratio[r] - d.owned.numberDensity()[i] / n0) < 1e-15;
+    wrong += !same;
+  }
+  INFO("rank " << d.comm.rank() << ": " << matched << " of " << mine.size() << " found, " << wrong << " differ");
+  CHECK(allRanks(d.comm, matched == mine.size() && wrong == 0));
+
+  Hdf5File walls_file(dir + "/" + record.walls_file, Hdf5File::Mode::Read, d.comm);
+  CHECK(walls_file.rowCount("/wall/position") == wall_total);
+  CHECK(walls_file.rowCount("/wall/connectivity") == wall_total);
+  CHECK(walls_file.rowCount("/fluid/connectivity") == fluid_total);
+  CHECK(file.rowCount("/wall/pressure") == wall_total);
+}
+
+TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in order", "[checkpoint]") {
+  Distributed d(Partitioner::Metis);
+  markById(d.owned, 30.0);
+  const std::string dir = scratchFolder(d.comm, "checkpoint");
+  CheckpointState state;
+  state.time = 1.5;
+  state.step = 300;
+  state.partitions = 2;
+  state.last_partition_step = 120;
+  state.cell_owner = d.decomposition.owners();
+  state.totals = {1.0, 2.0, 3.0};
+  const std::string path = writeCheckpoint(dir, d.owned, state, d.comm);
+  CHECK(resolveCheckpoint(dir) == path);
+
+  ParticleSet back;
+  const CheckpointState read = readCheckpoint(path, back, d.comm);
+  CHECK(read.same_layout);
+  CHECK(read.step == 300);
+  CHECK(read.time == 1.5);
+  CHECK(read.partitions == 2);
+  CHECK(read.last_partition_step == 120);
+  CHECK(read.totals == state.totals);
+  CHECK(allRanks(d.comm, read.cell_owner == state.cell_owner));
+  const std::size_t n = d.owned.ownedCount();
+  bool same = back.ownedCount() == n;
+  for (std::size_t i = 0; same && i < n; ++i)
+    same = back.globalId()[i] == d.owned.globalId()[i] && back.position()[i].x == d.owned.position()[i].x &&
+           back.position()[i].y == d.owned.position()[i].y && back.position()[i].z == d.owned.position()[i].z &&
+           back.velocity()[i].z == d.owned.velocity()[i].z && back.pressure()[i] == d.owned.pressure()[i] &&
+           back.kind()[i] == d.owned.kind()[i];
+  CHECK(allRanks(d.comm, same));
+}
