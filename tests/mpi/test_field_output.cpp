@@ -111,6 +111,27 @@ TEST_CASE("the HDF5 fields read back equal the particles in memory", "[output]")
   CHECK(file.rowCount("/wall/pressure") == wall_total);
 }
 
+TEST_CASE("output.fields leaves out what the case does not ask for", "[output]") {
+  Distributed d(Partitioner::Slabs);
+  const std::string dir = scratchFolder(d.comm, "field_selection");
+  FieldSelection only_pressure{false, true, false, false, false, false};
+  FieldWriter writer(dir, only_pressure, 30.0, d.comm);
+  const FieldOutputRecord record = writer.write(d.owned, TankPose{}, 0, 0);
+  Hdf5File file(dir + "/" + record.step_file, Hdf5File::Mode::Read, d.comm);
+  CHECK(file.exists("/fluid/position"));
+  CHECK(file.exists("/fluid/pressure"));
+  CHECK(file.exists("/wall/pressure"));
+  for (const char *absent : {"/fluid/velocity", "/fluid/number_density_ratio", "/fluid/kind", "/fluid/owner",
+                             "/fluid/id", "/wall/kind"}) {
+    INFO(absent);
+    CHECK_FALSE(file.exists(absent));
+  }
+  // position and pressure of fluid and wall: 32 bytes per fluid particle, 8 per wall particle
+  const std::int64_t fluid = d.comm.sum(static_cast<std::int64_t>(d.owned.countOwned(ParticleKind::Fluid)));
+  const std::int64_t wall = d.comm.sum(static_cast<std::int64_t>(d.owned.countOwned(ParticleKind::Wall)));
+  CHECK(record.bytes == Approx(32.0 * fluid + 8.0 * wall));
+}
+
 TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in order", "[checkpoint]") {
   Distributed d(Partitioner::Metis);
   markById(d.owned, 30.0);
