@@ -74,6 +74,8 @@ def check_errors(args):
     with open(unknown, "w") as f:
         f.write(open(args.case).read() + "\nsloshing:\n  colour: blue\n")
     short = [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_end", "0.005"]
+    valid = os.path.join(args.out, "valid")  # a checkpoint to restart from with the wrong spacing
+    prepared = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300)
     cases = [
         ("missing case file", [os.path.join(args.out, "no_such_case.yaml")], "cannot open case file"),
         ("malformed YAML", [malformed], "YAML syntax error"),
@@ -83,10 +85,13 @@ def check_errors(args):
         ("fluid outside the tank", short + ["-fluid_depth", "0.7"], "exceeds tank.height"),
         ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
+        ("restart from nothing", short + ["-restart", os.path.join(args.out, "no_such_run")], "no such file or folder"),
+        ("restart with another spacing", short + ["-restart", valid, "-particles_spacing", "0.02"],
+         "must stay the same"),
         ("time step too large", [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_dt", "0.05",
                                  "-time_end", "1"], "reduce time.dt"),
     ]
-    checks = []
+    checks = [("a valid short run for the restart cases", prepared.returncode == 0, prepared.stderr[-300:])]
     for name, extra, expected in cases:
         try:
             result = run(args, extra, timeout=300)

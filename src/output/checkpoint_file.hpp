@@ -5,7 +5,7 @@
 //   /particles/{position, velocity, pressure, kind, id}  every owned particle, rank by rank
 //   /particles/rank_counts      owned particles per rank when written
 //   /decomposition/cell_owner   the cells' owner map (reused when the rank count is the same)
-//   /run/{time, step, partitions, last_partition_step, totals}
+//   /run/{time, step, partitions, last_partition_step, totals, spacing_dt}
 //
 // Read back on the same number of ranks, every rank gets exactly the particles it had, in the
 // same order, and the same owner map: the continued run is bitwise the run that did not stop.
@@ -29,6 +29,7 @@ struct CheckpointState {
   long last_partition_step = 0;
   std::vector<int> cell_owner;  ///< empty when the rank count differs from the writer's
   std::vector<double> totals;   ///< the run loop's running totals, opaque here
+  double spacing = 0.0, dt = 0.0; ///< of the case that wrote it: a restart must use the same
   bool same_layout = false;     ///< read on the writer's number of ranks, with its owner map
 };
 

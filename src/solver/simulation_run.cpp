@@ -233,6 +233,11 @@ void SimulationRun::restore() {
   const std::string path = resolveCheckpoint(m_config.restart);
   ParticleSet particles;
   const CheckpointState state = readCheckpoint(path, particles, m_comm);
+  if (state.spacing != m_config.spacing || state.dt != m_config.dt)
+    throw ConfigError("-restart: " + path + " was written with l0 = " + std::to_string(state.spacing) +
+                      " m, dt = " + std::to_string(state.dt) + " s; this run has l0 = " +
+                      std::to_string(m_config.spacing) + " m, dt = " + std::to_string(m_config.dt) +
+                      " s (both must stay the same)");
   if (state.step > m_config.stepCount())
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");

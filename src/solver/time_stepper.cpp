@@ -158,6 +158,8 @@ CheckpointState TimeStepper::checkpointState() const {
   state.partitions = m_balancer.partitions();
   state.last_partition_step = m_balancer.lastPartitionStep();
   state.cell_owner = m_decomposition.owners();
+  state.spacing = m_config.spacing;
+  state.dt = m_config.dt;
   return state;
 }
 
