@@ -15,6 +15,17 @@ struct Handle {
   }
 };
 
+/// Selects rows [start[0], start[0] + size[0]) of the file space (all columns), or nothing on
+/// both spaces when the rank has no rows: every rank must still take part in collective I/O.
+void selectRows(hid_t file_space, hid_t memory_space, const hsize_t start[2], const hsize_t size[2]) {
+  if (size[0] > 0) {
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, size, nullptr);
+  } else {
+    H5Sselect_none(file_space);
+    H5Sselect_none(memory_space);
+  }
+}
+
 } // namespace
 
 Hdf5File::Hdf5File(const std::string &path, Mode mode, const Communicator &comm) : m_path(path), m_comm(comm) {
@@ -64,12 +75,7 @@ void Hdf5File::writeRowsRaw(const std::string &name, hid_t type, const void *dat
   if (dataset.id < 0) fail("cannot create dataset " + name);
   const hsize_t start[2] = {first, 0}, count[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
   Handle memory_space{H5Screate_simple(rank, count, nullptr), H5Sclose};
-  if (rows > 0) {
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  } else {
-    H5Sselect_none(file_space.id);
-    H5Sselect_none(memory_space.id);
-  }
+  selectRows(file_space.id, memory_space.id, start, count);
   if (H5Dwrite(dataset.id, type, memory_space.id, file_space.id, m_collective, data) < 0)
     fail("cannot write dataset " + name);
 }
@@ -95,12 +101,7 @@ void Hdf5File::readRowsRaw(const std::string &name, hid_t type, std::int64_t fir
   if (static_cast<hsize_t>(first) + count > dims[0]) fail("dataset " + name + " has fewer rows than asked for");
   const hsize_t start[2] = {static_cast<hsize_t>(first), 0}, size[2] = {count, static_cast<hsize_t>(columns)};
   Handle memory_space{H5Screate_simple(rank, size, nullptr), H5Sclose};
-  if (count > 0) {
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, size, nullptr);
-  } else {
-    H5Sselect_none(file_space.id);
-    H5Sselect_none(memory_space.id);
-  }
+  selectRows(file_space.id, memory_space.id, start, size);
   if (H5Dread(dataset.id, type, memory_space.id, file_space.id, m_collective, out) < 0)
     fail("cannot read dataset " + name);
 }

@@ -5,6 +5,7 @@
 #include "lattice_fixture.hpp"
 #include "parallel/cell_decomposition.hpp"
 #include "parallel/load_balancer.hpp"
+#include "parallel/migration_plan.hpp"
 
 namespace mps::test {
 
@@ -30,6 +31,32 @@ struct Distributed {
       if (decomposition.ownerOf(p) == comm.rank()) owned.addOwned(p, kind, id);
     });
   }
+
+  /// Moves the owned particles that left this rank's cells to their owners.
+  std::int64_t migrate(MigrationPlan::Reach reach = MigrationPlan::Reach::Neighbors) {
+    MigrationPlan migration(decomposition, comm);
+    migration.build(owned.position(), owned.ownedCount(), reach);
+    const std::int64_t moved = comm.sum(static_cast<std::int64_t>(migration.leavingCount()));
+    owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
+    owned.setOwnedCount(migration.ownedAfter());
+    return moved;
+  }
+
+  /// Sum of the owned particles' global ids over all ranks.
+  std::int64_t idSum() const {
+    std::int64_t sum = 0;
+    for (std::size_t i = 0; i < owned.ownedCount(); ++i) sum += owned.globalId()[i];
+    return comm.sum(sum);
+  }
+
+  /// True on this rank when every owned particle lies in one of its cells.
+  bool ownsOnlyItsCells() const {
+    for (std::size_t i = 0; i < owned.ownedCount(); ++i)
+      if (decomposition.ownerOf(owned.position()[i]) != comm.rank()) return false;
+    return true;
+  }
+
+  std::int64_t globalCount() const { return comm.sum(static_cast<std::int64_t>(owned.ownedCount())); }
 
   double ownedWork() const {
     double work = 0.0;

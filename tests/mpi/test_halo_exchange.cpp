@@ -51,10 +51,7 @@ TEST_CASE("every owned particle sees the same neighbours as in a single-rank bui
   for (std::size_t i = 0; i < all.ownedCount(); ++i) index_of[all.globalId()[i]] = i;
 
   // as in a time step: the jiggled particles go to the owners of their cells, then the halo
-  MigrationPlan migration(d.decomposition, d.comm);
-  migration.build(d.owned.position(), d.owned.ownedCount());
-  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
-  d.owned.setOwnedCount(migration.ownedAfter());
+  d.migrate();
   HaloPlan halo(d.decomposition, d.comm);
   halo.build(d.owned.position(), d.owned.ownedCount());
   d.owned.resizeGhosts(halo.ghostCount());
@@ -82,75 +79,45 @@ TEST_CASE("migration keeps the particle count and the set of global ids", "[migr
   const Partitioner partitioner = GENERATE(Partitioner::Metis, Partitioner::Slabs);
   INFO("partitioner " << name(partitioner));
   Distributed d(partitioner);
-  const std::int64_t count = d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount()));
-  std::int64_t id_sum = 0;
-  for (GlobalId id : d.owned.globalId()) id_sum += id;
-  id_sum = d.comm.sum(id_sum);
-  // move every fluid particle by 1.5 l0 along x: those near a slab boundary change owner
+  const std::int64_t count = d.globalCount(), id_sum = d.idSum();
+  // move every fluid particle by 1.5 l0 along x: those near a cell boundary change owner
   for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
     if (d.owned.isFluid(i)) d.owned.position()[i].x += 1.5 * d.config.spacing;
-  MigrationPlan migration(d.decomposition, d.comm);
-  migration.build(d.owned.position(), d.owned.ownedCount());
-  const std::int64_t moved = d.comm.sum(static_cast<std::int64_t>(migration.leavingCount()));
-  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
-  d.owned.setOwnedCount(migration.ownedAfter());
-
-  bool all_mine = true;
-  std::int64_t id_sum_after = 0;
-  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
-    all_mine = all_mine && d.decomposition.ownerOf(d.owned.position()[i]) == d.comm.rank();
-    id_sum_after += d.owned.globalId()[i];
-  }
-  CHECK(moved > 0);
-  CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == count);
-  CHECK(d.comm.sum(id_sum_after) == id_sum);
-  CHECK(allRanks(d.comm, all_mine));
+  CHECK(d.migrate() > 0);
+  CHECK(d.globalCount() == count);
+  CHECK(d.idSum() == id_sum);
+  CHECK(allRanks(d.comm, d.ownsOnlyItsCells()));
 }
 
 TEST_CASE("a repartition after the water moved restores the balance and keeps every particle", "[balance]") {
   Distributed d(Partitioner::Metis);
-  const std::int64_t count = d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount()));
-  std::int64_t id_sum = 0;
-  for (GlobalId id : d.owned.globalId()) id_sum += id;
-  id_sum = d.comm.sum(id_sum);
+  const std::int64_t count = d.globalCount(), id_sum = d.idSum();
   const double balanced = d.balancer.measureImbalance(d.ownedWork());
   INFO("imbalance after the first partition " << balanced);
   CHECK(balanced < 1.1);
 
-  // squeeze the water into one corner (x and y halved), as if it had sloshed there
+  // squeeze the water into one corner (x and y halved), as if it had sloshed there; the old
+  // owners take it first (it moved far: any rank), which unbalances them
   for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
     if (d.owned.isFluid(i)) {
       d.owned.position()[i].x *= 0.5;
       d.owned.position()[i].y *= 0.5;
     }
-  // the old owners take the water first (it moved far: any rank), which unbalances them
-  MigrationPlan migration(d.decomposition, d.comm);
-  migration.build(d.owned.position(), d.owned.ownedCount(), MigrationPlan::Reach::AnyRank);
-  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
-  d.owned.setOwnedCount(migration.ownedAfter());
-  const double drifted_before = d.balancer.measureImbalance(d.ownedWork());
-  CHECK(d.balancer.isDue(drifted_before, 1));
+  d.migrate(MigrationPlan::Reach::AnyRank);
+  const double drifted = d.balancer.measureImbalance(d.ownedWork());
+  CHECK(d.balancer.isDue(drifted, 1));
 
   std::vector<double> work(d.decomposition.cellCount(), 0.0);
   for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
     work[d.decomposition.cellOf(d.owned.position()[i])] += particleWork(d.owned.kind()[i]);
   d.balancer.partition(work, 1);
-  migration.build(d.owned.position(), d.owned.ownedCount(), MigrationPlan::Reach::AnyRank);
-  d.owned.forEachPersistentField([&](auto &field) { migration.apply(field); });
-  d.owned.setOwnedCount(migration.ownedAfter());
-
-  bool all_mine = true;
-  std::int64_t id_sum_after = 0;
-  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) {
-    all_mine = all_mine && d.decomposition.ownerOf(d.owned.position()[i]) == d.comm.rank();
-    id_sum_after += d.owned.globalId()[i];
-  }
+  d.migrate(MigrationPlan::Reach::AnyRank);
   const double rebalanced = d.balancer.measureImbalance(d.ownedWork());
-  INFO("imbalance: " << drifted_before << " after the move, " << rebalanced << " after the repartition");
-  CHECK(drifted_before > 1.2);
+  INFO("imbalance: " << drifted << " after the move, " << rebalanced << " after the repartition");
+  CHECK(drifted > 1.2);
   CHECK(rebalanced < 1.1);
   CHECK(d.balancer.repartitions() == 1);
-  CHECK(d.comm.sum(static_cast<std::int64_t>(d.owned.ownedCount())) == count);
-  CHECK(d.comm.sum(id_sum_after) == id_sum);
-  CHECK(allRanks(d.comm, all_mine));
+  CHECK(d.globalCount() == count);
+  CHECK(d.idSum() == id_sum);
+  CHECK(allRanks(d.comm, d.ownsOnlyItsCells()));
 }
