@@ -268,6 +268,7 @@ void SimulationRun::run() {
   std::signal(SIGUSR1, onStopSignal);
   const long steps = m_config.stepCount();
   if (m_writer && m_config.restart.empty()) { // the initial state, t = 0
+    m_stepper.evaluateSurface();
     writeFields();
     m_loop.next_output = m_config.output_every;
   }

@@ -146,6 +146,12 @@ void TimeStepper::migrateParticles() {
   m_particles.setOwnedCount(m_migration.ownedAfter());
 }
 
+void TimeStepper::evaluateSurface() {
+  exchangeGhosts();
+  findNeighbors();
+  detectFreeSurface();
+}
+
 TankPose TimeStepper::pose() const {
   const TankKinematics k = m_motion.at(m_time);
   return TankPose{m_time, k.rotation, k.translation, m_motion.center(), k.euler_angles};

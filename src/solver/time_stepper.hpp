@@ -57,6 +57,9 @@ public:
   double ghostCount() const { return static_cast<double>(m_particles.ghostCount()); }
   /// max over mean of the work per rank at the start of the last step.
   double imbalance() const { return m_imbalance; }
+  /// Number density and free-surface flags at the current positions (step 4 alone), so that
+  /// an output before the first step shows them too. advance() recomputes them anyway.
+  void evaluateSurface();
   /// The tank's pose at the current time, for the field output.
   TankPose pose() const;
   /// Changes whenever the wall particles' order on the ranks changes (repartition, restart).
