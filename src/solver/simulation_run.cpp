@@ -110,6 +110,8 @@ FieldSelection selectFields(const std::vector<std::string> &names) {
   return f;
 }
 
+constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::Count);
+
 /// Running totals of the loop that a checkpoint must carry so that a restarted run continues
 /// its statistics and its sampling clocks.
 struct LoopState {
@@ -117,14 +119,22 @@ struct LoopState {
   double ghost_sum = 0.0, imbalance_sum = 0.0, earlier_wall_time = 0.0;
   double next_probe = 0.0, next_output = 0.0, next_checkpoint = 0.0;
 
-  std::vector<double> pack() const {
+  /// The totals and the stage timers' seconds, as one vector.
+  std::vector<double> pack(const std::vector<double> &timer_seconds) const {
+    std::vector<double> v = numbers();
+    v.insert(v.end(), timer_seconds.begin(), timer_seconds.end());
+    return v;
+  }
+  std::vector<double> numbers() const {
     return {static_cast<double>(stats.steps), stats.ksp_iterations_sum, static_cast<double>(stats.ksp_iterations_max),
             stats.max_velocity, stats.max_courant, stats.min_density_ratio, stats.max_density_ratio,
             static_cast<double>(stats.wall_clamps), ghost_sum, imbalance_sum, earlier_wall_time, next_probe,
             next_output, next_checkpoint};
   }
+  std::vector<double> stage_seconds; ///< of the run before a restart
   void unpack(const std::vector<double> &v) {
-    if (v.size() != 14) throw ConfigError("-restart: the checkpoint's run totals are not those of this version");
+    if (v.size() != 14 + kStageCount)
+      throw ConfigError("-restart: the checkpoint's run totals are not those of this version");
     stats.steps = static_cast<long>(v[0]);
     stats.ksp_iterations_sum = v[1];
     stats.ksp_iterations_max = static_cast<int>(v[2]);
@@ -139,6 +149,7 @@ struct LoopState {
     next_probe = v[11];
     next_output = v[12];
     next_checkpoint = v[13];
+    stage_seconds.assign(v.begin() + 14, v.end());
   }
 };
 
@@ -242,6 +253,7 @@ void SimulationRun::restore() {
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");
   m_loop.unpack(state.totals);
+  m_stepper.timers().addEarlier(m_loop.stage_seconds);
   m_stepper.restore(std::move(particles), state);
   if (m_index) m_index->restore(state.step);
   if (m_comm.isRoot()) {
@@ -346,7 +358,7 @@ void SimulationRun::checkpoint(const char *why) {
   CheckpointState state = m_stepper.checkpointState();
   LoopState saved = m_loop;
   saved.earlier_wall_time += MPI_Wtime() - m_started;
-  state.totals = saved.pack();
+  state.totals = saved.pack(m_stepper.timers().allSeconds());
   const std::string path = writeCheckpoint(m_config.output_dir, m_stepper.particles(), state, m_comm);
   if (m_comm.isRoot()) {
     pruneCheckpoints(m_config.output_dir, m_config.checkpoint_keep);

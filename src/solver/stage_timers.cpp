@@ -31,4 +31,8 @@ void StageTimers::end(Stage stage) {
   throwOnPetscError(PetscLogStagePop(), "PetscLogStagePop");
 }
 
+void StageTimers::addEarlier(const std::vector<double> &seconds) {
+  for (std::size_t s = 0; s < seconds.size() && s < m_seconds.size(); ++s) m_seconds[s] += seconds[s];
+}
+
 } // namespace mps

@@ -17,6 +17,10 @@ public:
   void end(Stage stage);
   double seconds(Stage stage) const { return m_seconds[static_cast<int>(stage)]; }
   static const char *name(Stage stage);
+  /// Every stage's seconds, in Stage order (for a checkpoint).
+  const std::vector<double> &allSeconds() const { return m_seconds; }
+  /// Adds earlier seconds per stage (a restarted run continues its timers).
+  void addEarlier(const std::vector<double> &seconds);
 
 private:
   std::vector<PetscLogStage> m_log_stage;
