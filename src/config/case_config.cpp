@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace mps {
@@ -13,7 +14,8 @@ namespace {
 
 constexpr double kDegree = M_PI / 180.0;
 
-const char *kDofNames[kDofCount] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+static_assert(kDofCount == 6, "kMotionColumnNames lists the six DOFs");
+const char *const *const kDofNames = kMotionColumnNames;
 
 std::string baseName(const std::string &path) {
   std::string name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
@@ -87,6 +89,28 @@ void readParticlesAndTime(const OptionReader &in, CaseConfig &c) {
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
 }
 
+/// motion.file as given: relative to the case file's folder unless absolute.
+std::string motionFilePath(const std::string &given, const std::string &case_file) {
+  const std::filesystem::path p(given);
+  if (p.is_absolute()) return given;
+  return (std::filesystem::path(case_file).parent_path() / p).lexically_normal().string();
+}
+
+/// Reads motion.file and checks that it covers the run and that no DOF is given twice.
+void readMotionFile(const OptionReader &in, CaseConfig &c) {
+  const std::string path = motionFilePath(in.string("motion.file", ""), c.case_file);
+  c.motion.table = readMotionTable(path);
+  const MotionTable &t = c.motion.table;
+  require(t.firstTime() <= 0.0, "motion.file " + path + " starts at t = " + str(t.firstTime()) +
+                                    " s; it must start at or before t = 0");
+  require(t.lastTime() >= c.time_end * (1 - 1e-12), "motion.file " + path + " ends at t = " + str(t.lastTime()) +
+                                                        " s, before time.end = " + str(c.time_end) + " s");
+  for (int d = 0; d < kDofCount; ++d)
+    require(!(t.has(d) && c.motion.dof[d].amplitude != 0.0),
+            std::string("motion.") + kDofNames[d] + " is given twice: by a column of motion.file " + path +
+                " and by motion." + kDofNames[d] + ".amplitude");
+}
+
 void readMotion(const OptionReader &in, CaseConfig &c) {
   const double default_omega = in.real("motion.omega", 0.0);
   require(default_omega >= 0, "motion.omega must not be negative, got " + str(default_omega));
@@ -102,6 +126,7 @@ void readMotion(const OptionReader &in, CaseConfig &c) {
     if (m.amplitude != 0.0)
       require(m.omega > 0, base + ".amplitude is set but no omega: give " + base + ".omega or motion.omega");
   }
+  if (in.has("motion.file")) readMotionFile(in, c);
 }
 
 void readProbes(const OptionReader &in, CaseConfig &c) {
@@ -113,6 +138,18 @@ void readProbes(const OptionReader &in, CaseConfig &c) {
               "probe '" + probe_name + "' at " + "xyz"[d] + " = " + str(p.position[d]) + " lies outside the tank [0, " +
                   str(c.tank_size[d]) + "]");
     c.probes.push_back(p);
+  }
+}
+
+void readGauges(const OptionReader &in, CaseConfig &c) {
+  for (const std::string &name : in.namesInSection("gauges")) {
+    const std::string gauge_name = name.substr(std::string("gauges_").size());
+    const auto xy = in.reals("gauges." + gauge_name, 2);
+    for (int d = 0; d < 2; ++d)
+      require(xy[d] >= -1e-9 && xy[d] <= c.tank_size[d] + 1e-9,
+              "gauge '" + gauge_name + "' at " + "xy"[d] + " = " + str(xy[d]) + " lies outside the tank [0, " +
+                  str(c.tank_size[d]) + "]");
+    c.gauges.push_back({gauge_name, xy[0], xy[1]});
   }
 }
 
@@ -155,10 +192,14 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
 } // namespace
 
 bool MotionConfig::translates() const {
-  return dof[0].amplitude != 0 || dof[1].amplitude != 0 || dof[2].amplitude != 0;
+  for (int d = 0; d < 3; ++d)
+    if (dof[d].amplitude != 0 || fromTable(d)) return true;
+  return false;
 }
 bool MotionConfig::rotates() const {
-  return dof[3].amplitude != 0 || dof[4].amplitude != 0 || dof[5].amplitude != 0;
+  for (int d = 3; d < 6; ++d)
+    if (dof[d].amplitude != 0 || fromTable(d)) return true;
+  return false;
 }
 
 long CaseConfig::stepCount() const { return static_cast<long>(std::ceil(time_end / dt - 1e-9)); }
@@ -172,6 +213,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
   readParticlesAndTime(in, c);
   readMotion(in, c);
   readProbes(in, c);
+  readGauges(in, c);
   readOutputAndMps(in, c);
   return c;
 }
@@ -200,7 +242,9 @@ std::string toYaml(const CaseConfig &c) {
   y << "particles: {spacing: " << c.spacing << ", skin: " << c.skin << "}\n";
   y << "time: {end: " << c.time_end << ", dt: " << c.dt << "}\n";
   y << "motion:\n  center: " << v3(c.motion.center) << "\n";
+  if (!c.motion.table.empty()) y << "  file: " << std::filesystem::absolute(c.motion.table.path).string() << "\n";
   for (int d = 0; d < kDofCount; ++d) {
+    if (c.motion.fromTable(d)) continue; // from motion.file
     const DofMotion &m = c.motion.dof[d];
     const double unit = d < 3 ? 1.0 : kDegree;
     y << "  " << kDofNames[d] << ": {amplitude: " << m.amplitude / unit << ", omega: " << m.omega
@@ -209,6 +253,10 @@ std::string toYaml(const CaseConfig &c) {
   if (!c.probes.empty()) {
     y << "probes:\n";
     for (const Probe &p : c.probes) y << "  " << p.name << ": " << v3(p.position) << "\n";
+  }
+  if (!c.gauges.empty()) {
+    y << "gauges:\n";
+    for (const Gauge &g : c.gauges) y << "  " << g.name << ": [" << g.x << ", " << g.y << "]\n";
   }
   y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", probe_every: " << c.probe_every
     << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";

@@ -2,6 +2,7 @@
 // CaseConfig: everything a run needs from its case file and command line, read once at start-up,
 // validated, and then passed around as `const CaseConfig &` (never changed, never global).
 // Units are SI; angles are stored in radians (the case file gives degrees).
+#include "config/motion_table.hpp"
 #include "core/model_choices.hpp"
 #include "core/vec3.hpp"
 
@@ -23,16 +24,26 @@ struct DofMotion {
   double phase = 0.0;     ///< rad
 };
 
+/// The tank motion: per DOF a harmonic (DofMotion) or a column of the motion.file table, which
+/// then replaces the harmonic of that DOF (giving both for one DOF is an error).
 struct MotionConfig {
   std::array<DofMotion, kDofCount> dof{};
-  Vec3 center; ///< rotation centre, tank frame
+  MotionTable table; ///< empty without motion.file
+  Vec3 center;       ///< rotation centre, tank frame
   bool translates() const;
   bool rotates() const;
+  bool fromTable(int dof) const { return !table.empty() && table.has(dof); }
 };
 
 struct Probe {
   std::string name;
   Vec3 position; ///< tank frame
+};
+
+/// A wave-elevation gauge: the free-surface height above the tank bottom at (x, y), tank frame.
+struct Gauge {
+  std::string name;
+  double x = 0.0, y = 0.0;
 };
 
 struct MpsParameters {
@@ -66,6 +77,7 @@ struct CaseConfig {
 
   MotionConfig motion;
   std::vector<Probe> probes;
+  std::vector<Gauge> gauges;
 
   std::string output_dir;
   double output_every = 0.0;

@@ -23,6 +23,8 @@ std::vector<CaseKey> buildKeys() {
       {"time_dt", "s", "time step"},
       {"motion_omega", "rad/s", "default circular frequency of every DOF"},
       {"motion_center", "m", "rotation centre in the tank frame (default: tank centre)"},
+      {"motion_file", "-", "time series of the motion: columns time (s) and any of surge sway heave (m), roll pitch "
+                           "yaw (deg); path relative to the case file's folder"},
       {"output_dir", "-", "output folder (default out/<case name>)"},
       {"output_every", "s", "field output interval (0 = none)"},
       {"output_probe_every", "s", "probe sampling interval (0 = every step, default)"},
@@ -48,6 +50,7 @@ std::vector<CaseKey> buildKeys() {
     keys.push_back({base + "_phase", "deg", std::string(dofs[d]) + " phase (default 0)"});
   }
   keys.push_back({"probes_*", "m", "a named pressure probe at [x, y, z] on a wall, tank frame"});
+  keys.push_back({"gauges_*", "m", "a named wave-elevation gauge at [x, y], tank frame: free-surface height there"});
   keys.push_back({"ppe_*", "-", "any PETSc KSP/PC option of the pressure solver, e.g. ppe.ksp_rtol"});
   return keys;
 }
@@ -80,7 +83,7 @@ bool isKnownCaseKey(const std::string &flat_key) {
 }
 
 bool isInCaseSection(const std::string &flat_key) {
-  static const char *sections[] = {"tank_", "fluid_", "particles_", "time_", "motion_", "output_", "mps_", "probes_"};
+  static const char *sections[] = {"tank_", "fluid_", "particles_", "time_", "motion_", "output_", "mps_", "probes_", "gauges_"};
   const std::string key = lower(flat_key);
   if (key == "gravity") return true;
   for (const char *s : sections)

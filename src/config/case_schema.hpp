@@ -16,7 +16,8 @@ struct CaseKey {
 /// Every key a case may set. Keys under `ppe_` pass to PETSc's pressure solver.
 const std::vector<CaseKey> &caseKeys();
 
-/// True when `flat_key` is a case key: listed, a probe (`probes_NAME`) or a solver option (`ppe_...`).
+/// True when `flat_key` is a case key: listed, a probe (`probes_NAME`), a gauge (`gauges_NAME`) or a
+/// solver option (`ppe_...`).
 bool isKnownCaseKey(const std::string &flat_key);
 
 /// True when `flat_key` lies in one of the case file's sections (tank_, fluid_, motion_, ...),

@@ -7,11 +7,7 @@ namespace mps {
 namespace {
 
 /// value, first and second time derivative of amplitude * sin(omega t + phase)
-struct Harmonic {
-  double value, rate, acceleration;
-};
-
-Harmonic evaluate(const DofMotion &m, double t) {
+CubicSpline::Point harmonic(const DofMotion &m, double t) {
   const double s = std::sin(m.omega * t + m.phase), c = std::cos(m.omega * t + m.phase);
   return {m.amplitude * s, m.amplitude * m.omega * c, -m.amplitude * m.omega * m.omega * s};
 }
@@ -30,13 +26,20 @@ Mat3 rotationFromEuler(double roll, double pitch, double yaw) {
 
 TankMotion::TankMotion(const MotionConfig &motion, double gravity)
     : m_motion(motion), m_gravity_earth{0, 0, -gravity}, m_translates(motion.translates()),
-      m_rotates(motion.rotates()) {}
+      m_rotates(motion.rotates()) {
+  for (int d = 0; d < kDofCount; ++d)
+    if (motion.fromTable(d)) m_splines[d].emplace(motion.table.time, motion.table.value[d]);
+}
+
+CubicSpline::Point TankMotion::dofAt(int d, double t) const {
+  return m_splines[d] ? m_splines[d]->at(t) : harmonic(m_motion.dof[d], t);
+}
 
 TankKinematics TankMotion::at(double t) const {
   TankKinematics k;
   k.time = t;
-  Harmonic h[kDofCount];
-  for (int d = 0; d < kDofCount; ++d) h[d] = evaluate(m_motion.dof[d], t);
+  CubicSpline::Point h[kDofCount];
+  for (int d = 0; d < kDofCount; ++d) h[d] = dofAt(d, t);
   k.translation = {h[0].value, h[1].value, h[2].value};
   k.acceleration_earth = {h[0].acceleration, h[1].acceleration, h[2].acceleration};
 

@@ -8,8 +8,18 @@
 //   f = R^T g  -  R^T T''  -  alpha x (r - c)  -  2 omega x u  -  omega x (omega x (r - c)),
 // gravity, translational, Euler, Coriolis and centrifugal terms, with omega and alpha the
 // tank's angular velocity and acceleration in tank axes.
+//
+// Each DOF is either the harmonic amplitude sin(omega t + phase) of the case or, when motion.file
+// has a column for it, the not-a-knot cubic spline through that column's samples (CubicSpline):
+// velocities and accelerations are the spline's derivatives, continuous in time (C2). The file's
+// samples are used as they are; smoothing noisy measurements is the job of the script that
+// writes the file (e.g. scripts/make_spheric10_motion.py).
 #include "config/case_config.hpp"
 #include "core/vec3.hpp"
+#include "motion/cubic_spline.hpp"
+
+#include <array>
+#include <optional>
 
 namespace mps {
 
@@ -53,7 +63,11 @@ public:
   Vec3 toEarth(const TankKinematics &k, const Vec3 &r) const;
 
 private:
+  /// value, rate and acceleration of DOF d at time t
+  CubicSpline::Point dofAt(int d, double t) const;
+
   MotionConfig m_motion;
+  std::array<std::optional<CubicSpline>, kDofCount> m_splines; ///< DOFs from motion.file
   Vec3 m_gravity_earth;
   bool m_translates, m_rotates;
 };

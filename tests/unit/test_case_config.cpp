@@ -10,6 +10,8 @@
 #include <petscsys.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace mps;
@@ -112,4 +114,56 @@ TEST_CASE("the YAML pre-check names file and line", "[config]") {
     CHECK_THAT(e.what(), Catch::Contains("malformed.yaml:") && Catch::Contains("YAML syntax error"));
   }
   CHECK_THROWS_WITH(precheckCaseFile(dir + "/no_such_file.yaml"), Catch::Contains("cannot open case file"));
+}
+
+TEST_CASE("motion.file: read relative to the case folder, must cover the run, one source per DOF", "[config]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpslosh_test_cases";
+  std::filesystem::create_directories(dir / "data");
+  std::ofstream(dir / "data" / "pulse.csv") << "time,surge,roll\n0,0,0\n0.5,0.01,1\n1.0,0.02,2\n1.5,0.01,1\n2.0,0,0\n";
+  const std::string case_file = (dir / "case.yaml").string();
+  auto read = [&](const std::string &options) {
+    PetscOptions db;
+    REQUIRE(PetscOptionsCreate(&db) == 0);
+    REQUIRE(PetscOptionsInsertString(db, options.c_str()) == 0);
+    struct Guard {
+      PetscOptions &db;
+      ~Guard() { PetscOptionsDestroy(&db); }
+    } guard{db};
+    rejectUnknownCaseOptions(db);
+    return readCaseConfig(case_file, db);
+  };
+  auto error = [&](const std::string &options) -> std::string {
+    try {
+      read(options);
+    } catch (const ConfigError &e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const CaseConfig c = read(kValid + "-motion_file data/pulse.csv");
+  CHECK(c.motion.fromTable(static_cast<int>(Dof::Surge)));
+  CHECK(c.motion.fromTable(static_cast<int>(Dof::Roll)));
+  CHECK_FALSE(c.motion.fromTable(static_cast<int>(Dof::Sway)));
+  CHECK(c.motion.table.value[static_cast<int>(Dof::Roll)][2] == Approx(2 * M_PI / 180));
+  CHECK(c.motion.translates());
+  CHECK(c.motion.rotates());
+  CHECK_THAT(toYaml(c), Catch::Contains("file: ") && Catch::Contains("pulse.csv"));
+  CHECK_THAT(error(kValid + "-motion_file data/pulse.csv -time_end 3"),
+             Catch::Contains("ends at t = 2 s, before time.end = 3 s"));
+  CHECK_THAT(error(kValid + "-motion_file data/pulse.csv -motion_omega 4 -motion_surge_amplitude 0.01"),
+             Catch::Contains("motion.surge is given twice"));
+  CHECK_THAT(error(kValid + "-motion_file data/missing.csv"), Catch::Contains("cannot open"));
+}
+
+TEST_CASE("wave gauges are read with their position and checked against the tank", "[config]") {
+  const CaseConfig c = readFrom(kValid + "-gauges_wall 0.05,0.175");
+  REQUIRE(c.gauges.size() == 1);
+  CHECK(c.gauges[0].name == "wall");
+  CHECK(c.gauges[0].x == 0.05);
+  CHECK(c.gauges[0].y == 0.175);
+  CHECK_THAT(toYaml(c), Catch::Contains("gauges:\n  wall: [0.05, 0.175]"));
+  CHECK_THAT(errorOf(kValid + "-gauges_wall 0.9,0.175"), Catch::Contains("gauge 'wall' at x = 0.9 lies outside the tank"));
+  CHECK_THAT(errorOf(kValid + "-gauges_wall 0.1"), Catch::Contains("expected a list of 2 numbers"));
+  CHECK(isKnownCaseKey("gauges_G1"));
+  CHECK(isKnownCaseKey("motion_file"));
 }
