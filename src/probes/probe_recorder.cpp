@@ -7,7 +7,8 @@
 
 namespace mps {
 
-ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &probes, const Communicator &comm) {
+ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &probes,
+                             const std::vector<Gauge> &gauges, const Communicator &comm) {
   bool failed = false;
   if (comm.isRoot()) {
     m_file = std::fopen(path.c_str(), "w");
@@ -15,6 +16,7 @@ ProbeRecorder::ProbeRecorder(const std::string &path, const std::vector<Probe> &
     if (m_file) {
       std::fprintf(m_file, "time");
       for (const Probe &p : probes) std::fprintf(m_file, ",%s", p.name.c_str());
+      for (const Gauge &g : gauges) std::fprintf(m_file, ",gauge_%s_m", g.name.c_str());
       std::fprintf(m_file, "\n");
       std::fflush(m_file);
     }
@@ -26,10 +28,11 @@ ProbeRecorder::~ProbeRecorder() {
   if (m_file) std::fclose(m_file);
 }
 
-void ProbeRecorder::record(double time, const std::vector<double> &pressures) {
+void ProbeRecorder::record(double time, const std::vector<double> &pressures, const std::vector<double> &elevations) {
   if (!m_file) return;
   std::fprintf(m_file, "%.6f", time);
   for (double p : pressures) std::fprintf(m_file, ",%.3f", p);
+  for (double e : elevations) std::fprintf(m_file, ",%.6f", e);
   std::fprintf(m_file, "\n");
   std::fflush(m_file);
 }

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "probes/pressure_probes.hpp"
 #include "probes/probe_recorder.hpp"
+#include "probes/wave_gauges.hpp"
 #include "solver/time_stepper.hpp"
 
 #include <mpi.h>
@@ -128,7 +129,8 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
   }
 
   const PressureProbes probes(config.probes, config.probe_radius * config.spacing);
-  ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, comm);
+  const WaveGauges gauges(config.gauges, config.spacing);
+  ProbeRecorder recorder(config.output_dir + "/probes.csv", config.probes, config.gauges, comm);
   RunStatistics stats;
   double next_probe = 0.0, ghost_sum = 0.0, imbalance_sum = 0.0;
   // the global particle counts do not change, so the mean work per rank is known
@@ -142,8 +144,10 @@ void runSimulation(const CaseConfig &config, const Communicator &comm) {
     const ParticleSet &owned = stepper.particles();
     imbalance_sum += comm.max(work(owned.countOwned(ParticleKind::Fluid), owned.countOwned(ParticleKind::Wall))) /
                      std::max(1e-300, mean_work);
-    if (probes.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
-      recorder.record(stepper.time(), probes.sample(stepper.particles(), comm));
+    if (probes.count() + gauges.count() > 0 && isDue(stepper.time(), config.probe_every, config.dt, next_probe))
+      recorder.record(stepper.time(),
+                      probes.count() > 0 ? probes.sample(stepper.particles(), comm) : std::vector<double>{},
+                      gauges.count() > 0 ? gauges.sample(stepper.particles(), comm) : std::vector<double>{});
     if (comm.isRoot() && (stepper.step() % progress_every == 0 || stepper.step() == steps)) {
       const double elapsed = MPI_Wtime() - loop_started;
       const double left = elapsed / stepper.step() * (steps - stepper.step());
