@@ -93,8 +93,8 @@ private:
       const int c = m_columns[k];
       if (c == kTimeColumn) {
         if (!m_table.time.empty() && *v <= m_table.time.back())
-          fail(m_line, "time " + fields[k] + " does not increase (previous row: " + std::to_string(m_table.time.back()) +
-                           ")");
+          fail(m_line, "time " + fields[k] + " does not increase (previous row: " +
+                           std::to_string(m_table.time.back()) + ")");
         m_table.time.push_back(*v);
       } else {
         m_table.value[c].push_back(c >= 3 ? *v * M_PI / 180.0 : *v);

@@ -162,7 +162,8 @@ TEST_CASE("wave gauges are read with their position and checked against the tank
   CHECK(c.gauges[0].x == 0.05);
   CHECK(c.gauges[0].y == 0.175);
   CHECK_THAT(toYaml(c), Catch::Contains("gauges:\n  wall: [0.05, 0.175]"));
-  CHECK_THAT(errorOf(kValid + "-gauges_wall 0.9,0.175"), Catch::Contains("gauge 'wall' at x = 0.9 lies outside the tank"));
+  CHECK_THAT(errorOf(kValid + "-gauges_wall 0.9,0.175"),
+             Catch::Contains("gauge 'wall' at x = 0.9 lies outside the tank"));
   CHECK_THAT(errorOf(kValid + "-gauges_wall 0.1"), Catch::Contains("expected a list of 2 numbers"));
   CHECK(isKnownCaseKey("gauges_G1"));
   CHECK(isKnownCaseKey("motion_file"));

@@ -137,11 +137,14 @@ TEST_CASE("a bad motion file is a one-line ConfigError naming the file and line"
   CHECK_THAT(errorReading("unknown.csv", "time,surge,wobble\n0,0,0\n"),
              Catch::Contains("unknown.csv:1: unknown column 'wobble'"));
   CHECK_THAT(errorReading("notime.csv", "surge,sway\n0,0\n"), Catch::Contains("notime.csv:1: no 'time' column"));
-  CHECK_THAT(errorReading("twice.csv", "time surge surge\n"), Catch::Contains("twice.csv:1: column 'surge' appears twice"));
+  CHECK_THAT(errorReading("twice.csv", "time surge surge\n"),
+             Catch::Contains("twice.csv:1: column 'surge' appears twice"));
   CHECK_THAT(errorReading("order.csv", "# comment\ntime;roll\n0;0\n0.1;1\n0.1;2\n0.3;3\n"),
              Catch::Contains("order.csv:5: time 0.1 does not increase"));
-  CHECK_THAT(errorReading("nan.csv", "time\tyaw\n0\t0\n0.1\tabc\n"), Catch::Contains("nan.csv:3: 'abc' is not a number"));
-  CHECK_THAT(errorReading("short.csv", "time,heave\n0,0\n0.1\n"), Catch::Contains("short.csv:3: expected 2 numbers, got 1"));
+  CHECK_THAT(errorReading("nan.csv", "time\tyaw\n0\t0\n0.1\tabc\n"),
+             Catch::Contains("nan.csv:3: 'abc' is not a number"));
+  CHECK_THAT(errorReading("short.csv", "time,heave\n0,0\n0.1\n"),
+             Catch::Contains("short.csv:3: expected 2 numbers, got 1"));
   CHECK_THAT(errorReading("few.csv", "time,heave\n0,0\n0.1,0\n"), Catch::Contains("few.csv:3: only 2 rows"));
   CHECK_THAT(errorReading("empty.csv", "# nothing\n"), Catch::Contains("empty.csv:1: no header line"));
   CHECK_THROWS_WITH(readMotionTable("/no/such/motion.csv"),
