@@ -74,6 +74,12 @@ def check_errors(args):
     with open(unknown, "w") as f:
         f.write(open(args.case).read() + "\nsloshing:\n  colour: blue\n")
     short = [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_end", "0.005"]
+    bad_motion = os.path.join(args.out, "bad_motion.csv")
+    with open(bad_motion, "w") as f:
+        f.write("time,surge\n0,0\n0.001,abc\n")
+    short_motion = os.path.join(args.out, "short_motion.csv")
+    with open(short_motion, "w") as f:
+        f.write("time,surge\n0,0\n0.001,0\n0.002,0\n0.003,0\n")
     cases = [
         ("missing case file", [os.path.join(args.out, "no_such_case.yaml")], "cannot open case file"),
         ("malformed YAML", [malformed], "YAML syntax error"),
@@ -82,6 +88,10 @@ def check_errors(args):
         ("negative size", short + ["-tank_length", "-1"], "tank.length must be positive"),
         ("fluid outside the tank", short + ["-fluid_depth", "0.7"], "exceeds tank.height"),
         ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
+        ("bad motion file", short + ["-motion_surge_amplitude", "0", "-motion_file", bad_motion],
+         "bad_motion.csv:3: 'abc' is not a number"),
+        ("motion file ends before the run", short + ["-motion_file", short_motion],
+         "ends at t = 0.003 s, before time.end = 0.005 s"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
         ("time step too large", [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_dt", "0.05",
                                  "-time_end", "1"], "reduce time.dt"),

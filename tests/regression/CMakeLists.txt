@@ -23,3 +23,13 @@ add_test(NAME regression-np2-sway-vs-np1-reference
                  --reference ${PROJECT_SOURCE_DIR}/tests/data/sway_kanglee_coarse_0.3s_np1_probes.csv
                  "--run-options=-time_end 0.3")
 set_tests_properties(regression-np2-sway-vs-np1-reference PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+
+# The same sway run driven by motion.file (200 Hz samples of its harmonic, cubic spline) against
+# the same 1-rank reference: measured 0.019 Pa apart over the 0.3 s.
+add_test(NAME regression-np2-sway-motion-file
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} reference --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/sway_kanglee_coarse.yaml --out ${RUN_DIR}/sway_motion_file
+                 --reference ${PROJECT_SOURCE_DIR}/tests/data/sway_kanglee_coarse_0.3s_np1_probes.csv
+                 "--run-options=-time_end 0.3 -motion_surge_amplitude 0 -motion_file ${PROJECT_SOURCE_DIR}/tests/data/sway_surge_sine_200Hz.csv")
+set_tests_properties(regression-np2-sway-motion-file PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
