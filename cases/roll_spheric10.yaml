@@ -5,7 +5,9 @@
 # Driven by the measured roll angle (about 4 deg at 3.84 rad/s, from rest) through motion.file:
 # cases/data/spheric10_roll_200Hz.csv, made by scripts/make_spheric10_motion.py (5 ms box average
 # of the 20 kHz record, 200 Hz). The axis lies at the centre of the tank bottom; in mpslosh's frame
-# the roll about the breadth axis is pitch, and a positive angle raises the left wall (Sensor 1).
+# the roll about the breadth axis is pitch (positive: the left wall, Sensor 1, goes up). The file's
+# pitch is minus the measured angle: the measured Sensor-1 pressure shows that a positive measured
+# angle lowers the Sensor-1 wall, contrary to the reference README (evidence in the script).
 # Sensor 1: left wall, mid-breadth, 0.093 m above the bottom. Measured impacts on it at 2.375,
 # 4.067, 5.672, 7.303 s with peaks 3683, 3890, 2663, 7148 Pa; first peak over 100 runs 3710 +- 732 Pa.
 # Where the paper's section 3.1.2 differs (cases/roll_delorme.yaml): breadth 0.62 m, axis 0.184 m

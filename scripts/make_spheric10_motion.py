@@ -16,9 +16,16 @@ harmonic at omega by sinc(omega w / 2): 1.5e-5 at 3.84 rad/s, i.e. the motion is
 rounding noise in the acceleration falls below 1e-3 rad/s^2 (printed). mpslosh then interpolates the
 200 Hz samples by a not-a-knot cubic spline (C2; acceleration error about (omega h)^2 / 12 = 3e-5).
 
-Sign: the SPHERIC angle is a right-hand rotation about the breadth axis that raises the left wall
-(Sensor 1); in mpslosh's tank frame (x along the length from the left wall, y the breadth, z up) that
-is a positive pitch, so the column is written as 'pitch' unchanged.
+Sign: the column is written as mpslosh's pitch = MINUS the file's angle. In mpslosh's tank frame (x
+along the length from the left wall, y the breadth, z up) a positive pitch raises the left wall
+(Sensor 1). The reference README says a positive SPHERIC angle raises that wall too, but the measured
+pressure says the opposite: Sensor 1 (at the still-water level) reads a quasi-static hump of about
+300 Pa over 0.3-1.3 s, while the angle is positive (0.1-1.0 s, peak +3.9 deg at 0.6 s), and about 0
+while it is negative; a raised wall would have the water leave it then. Runs of
+cases/roll_spheric10_coarse.yaml to 1.5 s: with pitch = +angle the probe lags the measurement by about
+half a period (best lag at the 0.8 s search limit, correlation 0.77, RMS difference 246 Pa over
+0.5-1.5 s); with pitch = -angle the lag is 0.025 s, correlation 0.89, RMS 69 Pa. --sign +1 writes
+the angle unchanged.
 """
 import argparse
 import os
@@ -59,15 +66,17 @@ def main():
     ap.add_argument("--source", default=DEFAULT_SOURCE)
     ap.add_argument("--out", default=os.path.join(here, "..", "cases", "data", "spheric10_roll_200Hz.csv"))
     ap.add_argument("--rate", type=float, default=200.0, help="output samples per second")
+    ap.add_argument("--sign", type=float, default=-1.0, help="pitch = sign * angle (see the sign note above)")
     args = ap.parse_args()
     data = np.loadtxt(args.source, comments="#")
     t, angle = data[:, 0], data[:, 1]
-    out_t, out_a = box_resample(t, angle, args.rate)
+    out_t, out_a = box_resample(t, args.sign * angle, args.rate)
     print(f"source: {len(t)} samples, dt = {t[1] - t[0]:.2e} s; acceleration noise {acceleration_noise(t, angle):.3f} rad/s^2")
     print(f"output: {len(out_t)} samples, dt = {1 / args.rate:.4f} s, t = 0 ... {out_t[-1]:.3f} s; "
           f"acceleration noise {acceleration_noise(out_t, out_a):.5f} rad/s^2; angle {out_a.min():.3f} ... {out_a.max():.3f} deg")
     with open(args.out, "w") as f:
-        f.write("# SPHERIC Test 10 (lateral impact, water, 1X): measured roll angle as mpslosh pitch (deg),\n")
+        f.write(f"# SPHERIC Test 10 (lateral impact, water, 1X): measured roll angle times {args.sign:+g} as mpslosh pitch (deg)\n")
+        f.write("# (a positive pitch raises the left wall, Sensor 1; see the sign note in the script),\n")
         f.write(f"# box-averaged over {1000 / args.rate:g} ms and resampled at {args.rate:g} Hz by scripts/make_spheric10_motion.py\n")
         f.write("# from roll_angle_lateral_water_1x_20kHz.dat (DualSPHysics copy of the SPHERIC data; see its README)\n")
         f.write("time,pitch\n")
