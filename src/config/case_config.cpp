@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace mps {
@@ -14,7 +15,8 @@ namespace {
 
 constexpr double kDegree = M_PI / 180.0;
 
-const char *kDofNames[kDofCount] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+static_assert(kDofCount == 6, "kMotionColumnNames lists the six DOFs");
+const char *const *const kDofNames = kMotionColumnNames;
 
 std::string baseName(const std::string &path) {
   std::string name = path.substr(path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/') + 1);
@@ -88,6 +90,28 @@ void readParticlesAndTime(const OptionReader &in, CaseConfig &c) {
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
 }
 
+/// motion.file as given: relative to the case file's folder unless absolute.
+std::string motionFilePath(const std::string &given, const std::string &case_file) {
+  const std::filesystem::path p(given);
+  if (p.is_absolute()) return given;
+  return (std::filesystem::path(case_file).parent_path() / p).lexically_normal().string();
+}
+
+/// Reads motion.file and checks that it covers the run and that no DOF is given twice.
+void readMotionFile(const OptionReader &in, CaseConfig &c) {
+  const std::string path = motionFilePath(in.string("motion.file", ""), c.case_file);
+  c.motion.table = readMotionTable(path);
+  const MotionTable &t = c.motion.table;
+  require(t.firstTime() <= 0.0, "motion.file " + path + " starts at t = " + str(t.firstTime()) +
+                                    " s; it must start at or before t = 0");
+  require(t.lastTime() >= c.time_end * (1 - 1e-12), "motion.file " + path + " ends at t = " + str(t.lastTime()) +
+                                                        " s, before time.end = " + str(c.time_end) + " s");
+  for (int d = 0; d < kDofCount; ++d)
+    require(!(t.has(d) && c.motion.dof[d].amplitude != 0.0),
+            std::string("motion.") + kDofNames[d] + " is given twice: by a column of motion.file " + path +
+                " and by motion." + kDofNames[d] + ".amplitude");
+}
+
 void readMotion(const OptionReader &in, CaseConfig &c) {
   const double default_omega = in.real("motion.omega", 0.0);
   require(default_omega >= 0, "motion.omega must not be negative, got " + str(default_omega));
@@ -103,6 +127,7 @@ void readMotion(const OptionReader &in, CaseConfig &c) {
     if (m.amplitude != 0.0)
       require(m.omega > 0, base + ".amplitude is set but no omega: give " + base + ".omega or motion.omega");
   }
+  if (in.has("motion.file")) readMotionFile(in, c);
 }
 
 void readProbes(const OptionReader &in, CaseConfig &c) {
@@ -133,6 +158,18 @@ std::vector<std::string> fieldList(const std::string &text) {
     fields.push_back(item);
   }
   return fields;
+}
+
+void readGauges(const OptionReader &in, CaseConfig &c) {
+  for (const std::string &name : in.namesInSection("gauges")) {
+    const std::string gauge_name = name.substr(std::string("gauges_").size());
+    const auto xy = in.reals("gauges." + gauge_name, 2);
+    for (int d = 0; d < 2; ++d)
+      require(xy[d] >= -1e-9 && xy[d] <= c.tank_size[d] + 1e-9,
+              "gauge '" + gauge_name + "' at " + "xy"[d] + " = " + str(xy[d]) + " lies outside the tank [0, " +
+                  str(c.tank_size[d]) + "]");
+    c.gauges.push_back({gauge_name, xy[0], xy[1]});
+  }
 }
 
 void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
@@ -193,10 +230,14 @@ void readParallel(const OptionReader &in, CaseConfig &c) {
 } // namespace
 
 bool MotionConfig::translates() const {
-  return dof[0].amplitude != 0 || dof[1].amplitude != 0 || dof[2].amplitude != 0;
+  for (int d = 0; d < 3; ++d)
+    if (dof[d].amplitude != 0 || fromTable(d)) return true;
+  return false;
 }
 bool MotionConfig::rotates() const {
-  return dof[3].amplitude != 0 || dof[4].amplitude != 0 || dof[5].amplitude != 0;
+  for (int d = 3; d < 6; ++d)
+    if (dof[d].amplitude != 0 || fromTable(d)) return true;
+  return false;
 }
 
 long CaseConfig::stepCount() const { return static_cast<long>(std::ceil(time_end / dt - 1e-9)); }
@@ -210,6 +251,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
   readParticlesAndTime(in, c);
   readMotion(in, c);
   readProbes(in, c);
+  readGauges(in, c);
   readOutputAndMps(in, c);
   readParallel(in, c);
   return c;
@@ -239,7 +281,9 @@ std::string toYaml(const CaseConfig &c) {
   y << "particles: {spacing: " << c.spacing << ", skin: " << c.skin << "}\n";
   y << "time: {end: " << c.time_end << ", dt: " << c.dt << "}\n";
   y << "motion:\n  center: " << v3(c.motion.center) << "\n";
+  if (!c.motion.table.empty()) y << "  file: " << std::filesystem::absolute(c.motion.table.path).string() << "\n";
   for (int d = 0; d < kDofCount; ++d) {
+    if (c.motion.fromTable(d)) continue; // from motion.file
     const DofMotion &m = c.motion.dof[d];
     const double unit = d < 3 ? 1.0 : kDegree;
     y << "  " << kDofNames[d] << ": {amplitude: " << m.amplitude / unit << ", omega: " << m.omega
@@ -248,6 +292,10 @@ std::string toYaml(const CaseConfig &c) {
   if (!c.probes.empty()) {
     y << "probes:\n";
     for (const Probe &p : c.probes) y << "  " << p.name << ": " << v3(p.position) << "\n";
+  }
+  if (!c.gauges.empty()) {
+    y << "gauges:\n";
+    for (const Gauge &g : c.gauges) y << "  " << g.name << ": [" << g.x << ", " << g.y << "]\n";
   }
   std::string fields = "position";
   for (const std::string &f : c.output_fields) fields += ", " + f;

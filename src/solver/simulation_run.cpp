@@ -6,6 +6,7 @@
 #include "output/field_writer.hpp"
 #include "output/xdmf_writer.hpp"
 #include "probes/probe_recorder.hpp"
+#include "probes/wave_gauges.hpp"
 #include "solver/time_stepper.hpp"
 
 #include <mpi.h>
@@ -201,7 +202,8 @@ class SimulationRun {
 public:
   SimulationRun(const CaseConfig &config, const Communicator &comm)
       : m_config(config), m_comm(comm), m_started(MPI_Wtime()), m_stepper(config, comm),
-        m_probes(config.probes, config.probe_radius * config.spacing), m_fields(selectFields(config.output_fields)) {
+        m_probes(config.probes, config.probe_radius * config.spacing), m_gauges(config.gauges, config.spacing),
+        m_fields(selectFields(config.output_fields)) {
     m_totals.fluid = m_stepper.globalCount(ParticleKind::Fluid);
     m_totals.wall = m_stepper.globalCount(ParticleKind::Wall);
     m_totals.dummy = m_stepper.globalCount(ParticleKind::Dummy);
@@ -211,7 +213,7 @@ public:
       if (comm.isRoot()) m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size);
     }
     if (!config.restart.empty()) restore();
-    m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, comm,
+    m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, config.gauges, comm,
                                                  config.restart.empty() ? -1.0 : m_stepper.time());
   }
 
@@ -230,6 +232,7 @@ private:
   double m_started;
   TimeStepper m_stepper;
   PressureProbes m_probes;
+  WaveGauges m_gauges;
   FieldSelection m_fields;
   std::unique_ptr<ProbeRecorder> m_recorder;
   std::unique_ptr<FieldWriter> m_writer;
@@ -323,9 +326,11 @@ void SimulationRun::afterStep(const StepFigures &figures) {
     std::fflush(stdout);
   }
   const double t = m_stepper.time(), dt = m_config.dt;
-  if (m_probes.count() > 0 && isDue(t, m_config.probe_every, dt, m_loop.next_probe)) {
+  if (m_probes.count() + m_gauges.count() > 0 && isDue(t, m_config.probe_every, dt, m_loop.next_probe)) {
     ScopedStage stage(m_stepper.timers(), Stage::Probes);
-    m_recorder->record(t, m_probes.sample(m_stepper.particles(), m_comm));
+    const ParticleSet &particles = m_stepper.particles();
+    m_recorder->record(t, m_probes.count() > 0 ? m_probes.sample(particles, m_comm) : std::vector<double>{},
+                       m_gauges.count() > 0 ? m_gauges.sample(particles, m_comm) : std::vector<double>{});
   }
   if (m_writer && isDue(t, m_config.output_every, dt, m_loop.next_output)) writeFields();
   if (m_config.checkpoint_every > 0 && isDue(t, m_config.checkpoint_every, dt, m_loop.next_checkpoint))
