@@ -259,7 +259,7 @@ def spheric(data, config, ref_dir):
     impacts = []
     for t_imp, p_imp in SPHERIC_IMPACTS:
         m = (t >= t_imp - 0.3) & (t <= t_imp + 0.3)
-        if not m.any() or t[-1] < t_imp + 0.3:
+        if not m.any() or t[-1] < t_imp + 0.1:  # the run must pass the impact by 0.1 s at least
             continue
         k = int(np.argmax(p[m]))
         impacts.append({"reference_time_s": t_imp, "reference_peak_Pa": p_imp, "time_s": float(t[m][k]),
