@@ -8,6 +8,10 @@
           --reference tests/data/X_probes.csv --run-options "-time_end 0.3"
       runs the case and compares every probe sample with the stored
       reference within the tolerance_pa of the reference's .json.
+  check_run.py peak --exe build/mpslosh --case cases/roll_spheric10_coarse.yaml --out DIR
+          --reference tests/data/roll_spheric10_coarse_peak.json
+      runs the case to the end of the stored window and checks the probe's largest pressure in
+      the window and its time against the stored value within the stored bands.
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
       "mpslosh: error: ..." naming the cause.
@@ -141,9 +145,32 @@ def check_reference(args):
     return checks
 
 
+def check_peak(args):
+    """The largest probe pressure in a time window, against a stored value and band (a .json:
+    probe, window [t0, t1] s, peak_pa, peak_time_s, band_fraction, time_band_s, commit, command)."""
+    os.makedirs(args.out, exist_ok=True)
+    meta = json.load(open(args.reference))
+    result = run(args, [args.case, "-output_dir", args.out, "-time_end", str(meta["window"][1])] + args.extra,
+                 timeout=1200)
+    checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
+    if result.returncode != 0:
+        return checks
+    times, p = read_probe(os.path.join(args.out, "probes.csv"), meta["probe"])
+    window = [(v, t) for t, v in zip(times, p) if meta["window"][0] <= t <= meta["window"][1]]
+    peak, at = max(window)
+    low, high = meta["peak_pa"] * (1 - meta["band_fraction"]), meta["peak_pa"] * (1 + meta["band_fraction"])
+    print(f"peak: {meta['probe']} peaks at {peak:.0f} Pa at t = {at:.3f} s in [{meta['window'][0]}, "
+          f"{meta['window'][1]}] s; stored {meta['peak_pa']:.0f} Pa at {meta['peak_time_s']:.3f} s "
+          f"(band {low:.0f}-{high:.0f} Pa, +-{meta['time_band_s']} s; commit {meta['commit']})")
+    checks.append(("peak pressure within the stored band", low <= peak <= high, f"{peak:.0f} Pa"))
+    checks.append(("peak time within the stored band", abs(at - meta["peak_time_s"]) <= meta["time_band_s"],
+                   f"{at:.3f} s"))
+    return checks
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "errors", "reference"])
+    parser.add_argument("mode", choices=["hydrostatic", "errors", "reference", "peak"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -158,7 +185,7 @@ def main():
     parser.add_argument("--gravity", type=float, default=9.81)
     args = parser.parse_args()
     args.extra = args.run_options.split()
-    modes = {"hydrostatic": check_hydrostatic, "errors": check_errors, "reference": check_reference}
+    modes = {"hydrostatic": check_hydrostatic, "errors": check_errors, "reference": check_reference, "peak": check_peak}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")
