@@ -77,7 +77,8 @@ def main():
         sys.exit(f"plot_fields: {args.run}/fields_index.csv lists no outputs (was output.every 0?)")
     chosen = choose(rows, args.times)
     data = [load(args.run, r) for r in chosen]
-    p_max = max(max(d[1].max(), d[3].max() if d[3] is not None else 0) for d in data) or 1.0
+    # colour scale to the 99.5th percentile: a single impact spike would otherwise darken the rest
+    p_max = float(np.percentile(np.concatenate([d[1] for d in data]), 99.5)) or 1.0
     wall_all = data[0][2]
     size = np.array([wall_all[:, 0].max() + wall_all[:, 0].min(), wall_all[:, 1].max() + wall_all[:, 1].min(),
                      wall_all[:, 2].max() + wall_all[:, 2].min()])  # symmetric layers: sum = tank size
@@ -109,7 +110,7 @@ def main():
         ax.set_zlabel("z", fontsize=7)
         ax.tick_params(labelsize=6)
         ax.set_yticks([round(float(lo[1]), 2), round(float(hi[1]), 2)])
-    fig.colorbar(sc, ax=fig.axes, shrink=0.6, label="pressure (Pa)")
+    fig.colorbar(sc, ax=fig.axes, shrink=0.6, extend="max", label="pressure (Pa)")
     frame = "earth frame" if args.earth else "tank frame"
     fig.suptitle(f"{os.path.basename(os.path.normpath(args.run))}: particles coloured by pressure ({frame}; "
                  "wet first wall layer faint)", fontsize=10)
