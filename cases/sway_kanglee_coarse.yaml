@@ -7,14 +7,13 @@
 # (L 0.8 m, depth 0.25 m) at omega_1 = sqrt(g k tanh(k d)), k = pi/L: 5.39 rad/s, so 4.49 rad/s
 # is 0.83 omega_1 (4.49 rad/s is the first mode of a 1.0 m tank at this depth).
 #
-# particles.skin 1.2 (not the default 0.5): with the fixed dt = 2e-3 s a splash particle near the
-# ceiling reached 6.3 m/s (0.50 l0 per step) at t = 3.79 s in a 1-rank run, which stopped the run
-# at the halo limit of half the skin (0.4 l0 with skin 0.8). A CFL-controlled time step is the
-# real cure; mpslosh does not have one yet.
+# time.courant 0.2 (the default) shrinks dt below 2e-3 s while the fastest fluid particle is
+# faster than 0.2 l0 / dt = 2.5 m/s: with dt fixed, a splash particle near the ceiling reached
+# 6.3 m/s (0.50 l0 per step) at t = 3.79 s in a 1-rank run, past the halo limit of half the skin.
 tank: {length: 0.8, width: 0.35, height: 0.5}
 fluid: {depth: 0.25, density: 1000, viscosity: 1.0e-6}
 gravity: 9.81
-particles: {spacing: 0.025, skin: 1.2}   # skin: see the note above
+particles: {spacing: 0.025, skin: 0.8}
 time: {end: 5.0, dt: 2.0e-3}
 motion:
   omega: 4.49

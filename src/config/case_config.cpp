@@ -88,6 +88,8 @@ void readParticlesAndTime(const OptionReader &in, CaseConfig &c) {
   require(c.time_end > 0, "time.end must be positive, got " + str(c.time_end));
   require(c.dt > 0, "time.dt must be positive, got " + str(c.dt));
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
+  c.courant = in.real("time.courant", c.courant);
+  require(c.courant >= 0 && c.courant <= 0.5, "time.courant must lie in [0, 0.5] (0: fixed dt), got " + str(c.courant));
 }
 
 /// motion.file as given: relative to the case file's folder unless absolute.
@@ -279,7 +281,7 @@ std::string toYaml(const CaseConfig &c) {
     << "\n  viscosity: " << c.viscosity << "\n";
   y << "gravity: " << c.gravity << "\n";
   y << "particles: {spacing: " << c.spacing << ", skin: " << c.skin << "}\n";
-  y << "time: {end: " << c.time_end << ", dt: " << c.dt << "}\n";
+  y << "time: {end: " << c.time_end << ", dt: " << c.dt << ", courant: " << c.courant << "}\n";
   y << "motion:\n  center: " << v3(c.motion.center) << "\n";
   if (!c.motion.table.empty()) y << "  file: " << std::filesystem::absolute(c.motion.table.path).string() << "\n";
   for (int d = 0; d < kDofCount; ++d) {

@@ -73,7 +73,8 @@ struct CaseConfig {
   double skin = 0.5;    ///< l0
 
   double time_end = 0.0;
-  double dt = 0.0;
+  double dt = 0.0;      ///< the time step, and its upper bound when the Courant limit applies
+  double courant = 0.2; ///< time.courant: dt <= courant l0 / max |u| (0: dt fixed)
 
   MotionConfig motion;
   std::vector<Probe> probes;
@@ -92,7 +93,7 @@ struct CaseConfig {
   MpsParameters mps;
   BalanceSettings balance; ///< parallel.partitioner, parallel.rebalance_threshold, parallel.rebalance_interval
 
-  long stepCount() const;
+  long stepCount() const; ///< steps at the fixed dt (the Courant limit may need more)
 };
 
 /// Reads and validates the case from the options database (the case file already inserted).

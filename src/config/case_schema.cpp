@@ -20,7 +20,8 @@ std::vector<CaseKey> buildKeys() {
       {"particles_spacing", "m", "initial particle distance l0"},
       {"particles_skin", "l0", "halo and neighbour-cell margin beyond re_laplacian (default 0.5)"},
       {"time_end", "s", "simulated time to reach"},
-      {"time_dt", "s", "time step"},
+      {"time_dt", "s", "time step (the largest one when time.courant limits it)"},
+      {"time_courant", "-", "dt <= courant l0 / max |u| of the fluid, adapted every step (default 0.2; 0 = fixed dt)"},
       {"motion_omega", "rad/s", "default circular frequency of every DOF"},
       {"motion_center", "m", "rotation centre in the tank frame (default: tank centre)"},
       {"motion_file", "-", "time series of the motion: columns time (s) and any of surge sway heave (m), roll pitch "

@@ -75,7 +75,8 @@ std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &pa
     file.writeSmall("/run/time", std::vector<double>{state.time});
     file.writeSmallIntegers("/run/step", {state.step, state.partitions, state.last_partition_step});
     file.writeSmall("/run/totals", state.totals);
-    file.writeSmall("/run/spacing_dt", std::vector<double>{state.spacing, state.dt});
+    file.writeSmall("/run/spacing_dt", std::vector<double>{state.spacing, state.dt, state.step_dt, state.dt_origin_time,
+                                                           static_cast<double>(state.dt_origin_step)});
   }
   std::string problem;
   if (comm.isRoot() && std::rename(partial.c_str(), path.c_str()) != 0) problem = "cannot rename " + partial;
@@ -95,6 +96,9 @@ CheckpointState readCheckpoint(const std::string &path, ParticleSet &particles, 
   const std::vector<double> spacing_dt = file.readSmallReal("/run/spacing_dt");
   state.spacing = spacing_dt.at(0);
   state.dt = spacing_dt.at(1);
+  state.step_dt = spacing_dt.at(2);
+  state.dt_origin_time = spacing_dt.at(3);
+  state.dt_origin_step = static_cast<long>(spacing_dt.at(4));
   const std::int64_t writers = file.rowCount("/particles/rank_counts"), total = file.rowCount("/particles/id");
   std::vector<std::int32_t> counts32;
   file.readRows("/particles/rank_counts", 0, static_cast<std::size_t>(writers), counts32);

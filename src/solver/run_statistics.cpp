@@ -13,6 +13,7 @@ void RunStatistics::add(const StepFigures &step, double courant) {
   min_density_ratio = std::min(min_density_ratio, step.min_density_ratio);
   max_density_ratio = std::max(max_density_ratio, step.max_density_ratio);
   wall_clamps += static_cast<std::int64_t>(step.wall_clamps);
+  min_dt = std::min(min_dt, step.dt);
 }
 
 } // namespace mps

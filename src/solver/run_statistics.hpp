@@ -17,6 +17,7 @@ struct StepFigures {
   int ksp_iterations = 0;
   double ksp_residual = 0.0;
   double imbalance = 1.0;    ///< max over mean of the work per rank at the step's start
+  double dt = 0.0;           ///< s, the step's time step
   bool repartitioned = false; ///< the cells were re-partitioned at the step's start
 };
 
@@ -29,6 +30,7 @@ struct RunStatistics {
   double min_density_ratio = std::numeric_limits<double>::max();
   double max_density_ratio = 0.0;
   std::int64_t wall_clamps = 0;
+  double min_dt = std::numeric_limits<double>::max();
 
   void add(const StepFigures &step, double courant);
   double kspIterationsMean() const { return steps > 0 ? ksp_iterations_sum / steps : 0.0; }

@@ -130,11 +130,11 @@ struct LoopState {
     return {static_cast<double>(stats.steps), stats.ksp_iterations_sum, static_cast<double>(stats.ksp_iterations_max),
             stats.max_velocity, stats.max_courant, stats.min_density_ratio, stats.max_density_ratio,
             static_cast<double>(stats.wall_clamps), ghost_sum, imbalance_sum, earlier_wall_time, next_probe,
-            next_output, next_checkpoint};
+            next_output, next_checkpoint, stats.min_dt};
   }
   std::vector<double> stage_seconds; ///< of the run before a restart
   void unpack(const std::vector<double> &v) {
-    if (v.size() != 14 + kStageCount)
+    if (v.size() != 15 + kStageCount)
       throw ConfigError("-restart: the checkpoint's run totals are not those of this version");
     stats.steps = static_cast<long>(v[0]);
     stats.ksp_iterations_sum = v[1];
@@ -150,7 +150,8 @@ struct LoopState {
     next_probe = v[11];
     next_output = v[12];
     next_checkpoint = v[13];
-    stage_seconds.assign(v.begin() + 14, v.end());
+    stats.min_dt = v[14];
+    stage_seconds.assign(v.begin() + 15, v.end());
   }
 };
 
@@ -174,6 +175,7 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
       << "  \"dummy_particles\": " << totals.dummy << ",\n"
       << "  \"spacing\": " << config.spacing << ",\n"
       << "  \"dt\": " << config.dt << ",\n"
+      << "  \"dt_min\": " << (stats.steps > 0 ? stats.min_dt : config.dt) << ",\n"
       << "  \"steps\": " << stats.steps << ",\n"
       << "  \"completed\": " << (totals.completed ? "true" : "false") << ",\n"
       << "  \"simulated_time\": " << stepper.time() << ",\n"
@@ -240,7 +242,7 @@ private:
   LoopState m_loop;
   RunTotals m_totals;
   double m_loop_started = 0.0;
-  long m_first_step = 0;
+  double m_first_time = 0.0;
 };
 
 void SimulationRun::restore() {
@@ -252,7 +254,7 @@ void SimulationRun::restore() {
                       " m, dt = " + std::to_string(state.dt) + " s; this run has l0 = " +
                       std::to_string(m_config.spacing) + " m, dt = " + std::to_string(m_config.dt) +
                       " s (both must stay the same)");
-  if (state.step > m_config.stepCount())
+  if (state.time > m_config.time_end * (1 + 1e-12))
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");
   m_loop.unpack(state.totals);
@@ -269,11 +271,11 @@ void SimulationRun::restore() {
 void SimulationRun::announce() const {
   if (!m_comm.isRoot()) return;
   std::printf("mpslosh: case %s on %d rank%s: %lld fluid, %lld wall, %lld dummy particles; l0 = %g m, dt = %g s, "
-              "%ld steps to t = %g s\n",
+              "to t = %g s (about %ld steps%s)\n",
               m_config.case_name.c_str(), m_comm.size(), m_comm.size() > 1 ? "s" : "",
               static_cast<long long>(m_totals.fluid), static_cast<long long>(m_totals.wall),
-              static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.stepCount(),
-              m_config.time_end);
+              static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.time_end,
+              m_config.stepCount(), m_config.courant > 0 ? "; dt shrinks where the Courant limit needs it" : "");
   std::fflush(stdout);
 }
 
@@ -281,7 +283,6 @@ void SimulationRun::run() {
   announce();
   std::signal(SIGTERM, onStopSignal);
   std::signal(SIGUSR1, onStopSignal);
-  const long steps = m_config.stepCount();
   if (m_writer && m_config.restart.empty()) { // the initial state, t = 0
     m_stepper.evaluateSurface();
     writeFields();
@@ -289,9 +290,9 @@ void SimulationRun::run() {
   }
   if (m_config.restart.empty()) m_loop.next_checkpoint = m_config.checkpoint_every;
   m_loop_started = MPI_Wtime();
-  m_first_step = m_stepper.step();
+  m_first_time = m_stepper.time();
   bool stopped = false;
-  while (m_stepper.step() < steps && !stopped) {
+  while (!m_stepper.finished() && !stopped) {
     afterStep(m_stepper.advance());
     if (m_comm.any(g_stop_signal != 0)) {
       checkpoint(g_stop_signal == SIGTERM ? "SIGTERM" : "SIGUSR1");
@@ -316,7 +317,7 @@ void SimulationRun::run() {
 }
 
 void SimulationRun::afterStep(const StepFigures &figures) {
-  const double courant = figures.max_velocity * m_config.dt / m_config.spacing;
+  const double courant = figures.max_velocity * figures.dt / m_config.spacing;
   m_loop.stats.add(figures, courant);
   m_loop.ghost_sum += m_comm.sum(m_stepper.ghostCount()) / m_comm.size();
   m_loop.imbalance_sum += figures.imbalance;
@@ -325,7 +326,7 @@ void SimulationRun::afterStep(const StepFigures &figures) {
                 m_stepper.time(), figures.imbalance, m_stepper.repartitions());
     std::fflush(stdout);
   }
-  const double t = m_stepper.time(), dt = m_config.dt;
+  const double t = m_stepper.time(), dt = figures.dt;
   if (m_probes.count() + m_gauges.count() > 0 && isDue(t, m_config.probe_every, dt, m_loop.next_probe)) {
     ScopedStage stage(m_stepper.timers(), Stage::Probes);
     const ParticleSet &particles = m_stepper.particles();
@@ -339,15 +340,15 @@ void SimulationRun::afterStep(const StepFigures &figures) {
 }
 
 void SimulationRun::progress(const StepFigures &figures, double courant) const {
-  const long steps = m_config.stepCount(), step = m_stepper.step();
+  const long steps = m_config.stepCount(), step = m_stepper.step(); // steps: at the fixed dt
   const long every = m_config.progress_every > 0 ? m_config.progress_every : std::max(1L, steps / 100);
-  if (!m_comm.isRoot() || (step % every != 0 && step != steps)) return;
-  const double elapsed = MPI_Wtime() - m_loop_started;
-  const double left = elapsed / std::max(1L, step - m_first_step) * (steps - step);
+  if (!m_comm.isRoot() || (step % every != 0 && !m_stepper.finished())) return;
+  const double elapsed = MPI_Wtime() - m_loop_started, t = m_stepper.time();
+  const double left = elapsed / std::max(1e-12, t - m_first_time) * (m_config.time_end - t);
   std::printf("step %7ld/%ld  t = %8.4f s  dt = %.2e  CFL = %.3f  umax = %6.3f m/s  ksp = %3d (res %.2e)  "
               "wall %s  left %s\n",
-              step, steps, m_stepper.time(), m_config.dt, courant, figures.max_velocity, figures.ksp_iterations,
-              figures.ksp_residual, clock(elapsed).c_str(), clock(left).c_str());
+              step, steps, t, figures.dt, courant, figures.max_velocity, figures.ksp_iterations, figures.ksp_residual,
+              clock(elapsed).c_str(), clock(left).c_str());
   std::fflush(stdout);
 }
 

@@ -28,6 +28,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_decomposition(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm), m_pressure(m_comm, m_operators) {
+  m_dt = config.dt;
   createParticles();
 }
 
@@ -106,7 +107,7 @@ StepFigures TimeStepper::advance() {
     try {
       solve = solvePressure();
     } catch (const SimulationError &e) {
-      throw SimulationError(at(m_step + 1, m_time + m_config.dt) + ": " + e.what());
+      throw SimulationError(at(m_step + 1, m_time + m_dt) + ": " + e.what());
     }
   }
   double clamps = 0;
@@ -116,9 +117,10 @@ StepFigures TimeStepper::advance() {
     clamps = enforceWalls();
   }
   ++m_step;
-  m_time = m_step * m_config.dt;
+  m_time = m_dt_origin_time + static_cast<double>(m_step - m_dt_origin_step) * m_dt;
 
   StepFigures figures = reduceFigures(clamps);
+  figures.dt = m_dt;
   figures.ksp_iterations = solve.iterations;
   figures.ksp_residual = solve.residual_norm;
   figures.imbalance = m_imbalance;
@@ -127,8 +129,25 @@ StepFigures TimeStepper::advance() {
     throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
                           " has a non-finite position or velocity");
   const double limit = 0.5 * m_config.skin * m_config.spacing;
-  if (figures.max_displacement > limit) throw SimulationError(runawayMessage(m_step, figures.max_displacement));
+  if (figures.max_displacement > limit)
+    throw SimulationError(runawayMessage(m_step, m_time, figures.max_displacement));
+  chooseNextDt(figures.max_velocity);
   return figures;
+}
+
+void TimeStepper::chooseNextDt(double max_velocity) {
+  double next = m_config.dt;
+  if (m_config.courant > 0 && max_velocity > 0)
+    next = std::min(next, m_config.courant * m_config.spacing / max_velocity);
+  next = std::min(next, 1.25 * m_dt); // a slow rise: the speed that allowed it may come back
+  const double left = m_config.time_end - m_time;
+  // land on time.end; a step that ends there up to rounding keeps its dt (no new origin)
+  if (left > 0 && left < next * (1 - 1e-9)) next = left;
+  if (next != m_dt) {
+    m_dt_origin_time = m_time;
+    m_dt_origin_step = m_step;
+    m_dt = next;
+  }
 }
 
 void TimeStepper::migrateParticles() {
@@ -166,13 +185,19 @@ CheckpointState TimeStepper::checkpointState() const {
   state.cell_owner = m_decomposition.owners();
   state.spacing = m_config.spacing;
   state.dt = m_config.dt;
+  state.step_dt = m_dt;
+  state.dt_origin_time = m_dt_origin_time;
+  state.dt_origin_step = m_dt_origin_step;
   return state;
 }
 
 void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_particles = std::move(particles);
   m_step = state.step;
-  m_time = m_step * m_config.dt;
+  m_time = state.time;
+  m_dt = state.step_dt;
+  m_dt_origin_time = state.dt_origin_time;
+  m_dt_origin_step = state.dt_origin_step;
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
     m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step, ownedWork());
@@ -219,7 +244,7 @@ void TimeStepper::predict(const TankKinematics &kinematics) {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
-  const double dt = m_config.dt, nu = m_config.viscosity;
+  const double dt = m_dt, nu = m_config.viscosity;
   m_start_position.assign(x.begin(), x.begin() + static_cast<long>(owned));
   m_predicted_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
   for (std::size_t i = 0; i < owned; ++i) {
@@ -253,7 +278,7 @@ bool TimeStepper::resolveCollisions() {
   if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return false;
   for (std::size_t i = 0; i < owned; ++i) {
     u[i] += m_collision_change[i];
-    x[i] += m_config.dt * m_collision_change[i];
+    x[i] += m_dt * m_collision_change[i];
   }
   m_halo.gather(x);
   m_halo.gather(u);
@@ -268,13 +293,14 @@ void TimeStepper::checkHaloReach() const {
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (m_particles.isFluid(i)) moved = std::max(moved, norm(x[i] - m_start_position[i]));
   moved = m_comm.max(moved);
-  if (!(moved <= 0.5 * m_config.skin * m_config.spacing)) throw SimulationError(runawayMessage(m_step + 1, moved));
+  if (!(moved <= 0.5 * m_config.skin * m_config.spacing))
+    throw SimulationError(runawayMessage(m_step + 1, m_time + m_dt, moved));
 }
 
-std::string TimeStepper::runawayMessage(long step, double moved) const {
-  return at(step, step * m_config.dt) + ": fluid particle " + describeFastest(moved) + " moved " +
+std::string TimeStepper::runawayMessage(long step, double time, double moved) const {
+  return at(step, time) + ": fluid particle " + describeFastest(moved) + " moved " +
          std::to_string(moved / m_config.spacing) + " l0 in one step, more than half the skin (" +
-         std::to_string(0.5 * m_config.skin) + " l0); reduce time.dt or raise particles.skin";
+         std::to_string(0.5 * m_config.skin) + " l0); reduce time.dt or time.courant, or raise particles.skin";
 }
 
 void TimeStepper::detectFreeSurface() {
@@ -306,7 +332,7 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &u = m_particles.velocity();
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
-  const double rho = m_config.density, dt = m_config.dt, gamma = m_config.mps.gamma;
+  const double rho = m_config.density, dt = m_dt, gamma = m_config.mps.gamma;
   m_pressure.numberRows(m_particles);
   m_halo.gather(m_particles.ppeRow());
   m_rhs.assign(m_particles.ownedCount(), 0.0);
@@ -339,7 +365,7 @@ void TimeStepper::updateDummyGradient() {
 void TimeStepper::correct() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
-  const double dt = m_config.dt, rho = m_config.density;
+  const double dt = m_dt, rho = m_config.density;
   std::vector<Vec3> &gradient = m_pressure_gradient;
   gradient.assign(m_particles.ownedCount(), Vec3{});
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)

@@ -44,6 +44,10 @@ public:
   StepFigures advance();
 
   double time() const { return m_time; }
+  /// The time step the next advance() takes: time.dt, or less where the Courant limit
+  /// time.courant l0 / max |u| asks for it, and cut to land on time.end.
+  double dt() const { return m_dt; }
+  bool finished() const { return m_time >= m_config.time_end - 1e-9 * m_config.dt; }
   long step() const { return m_step; }
   const ParticleSet &particles() const { return m_particles; }
   const MpsOperators &operators() const { return m_operators; }
@@ -83,13 +87,16 @@ private:
   void refreshGhostPrediction();
   bool resolveCollisions(); ///< true when any rank had a collision
   void checkHaloReach() const;
-  std::string runawayMessage(long step, double moved) const;
+  std::string runawayMessage(long step, double time, double moved) const;
   void detectFreeSurface();
   PressureSolveReport solvePressure();
   void updateDummyGradient();
   void correct();
   double enforceWalls();
   StepFigures reduceFigures(double wall_clamps) const;
+  /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
+  /// 25 % a step, the last step cut to end on time.end).
+  void chooseNextDt(double max_velocity);
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
 
@@ -118,6 +125,11 @@ private:
   TankKinematics m_kinematics;        ///< of the step being taken
   double m_time = 0.0;
   long m_step = 0;
+  double m_dt = 0.0;
+  /// Time and step where m_dt took its value: t = origin time + (step - origin step) dt, so a run
+  /// at a fixed dt has t = step dt exactly.
+  double m_dt_origin_time = 0.0;
+  long m_dt_origin_step = 0;
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
