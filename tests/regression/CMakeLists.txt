@@ -53,3 +53,12 @@ if(MPS_PVPYTHON)
 else()
   message(STATUS "pvpython not found: the ParaView reader test is left out (scripts/install-deps.sh installs it)")
 endif()
+
+# A validation case as a regression: the coarse SPHERIC Test 10 run's second Sensor-1 impact
+# (largest pressure in the stored window) within the stored band of the stored value.
+add_test(NAME regression-np2-spheric10-impact
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} peak --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/roll_spheric10_coarse.yaml --out ${RUN_DIR}/spheric10_peak
+                 --reference ${PROJECT_SOURCE_DIR}/tests/data/roll_spheric10_coarse_impact.json)
+set_tests_properties(regression-np2-spheric10-impact PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
