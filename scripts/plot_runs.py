@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Probe histories of several runs, one panel each, on one time axis (for case comparisons).
+
+usage: scripts/plot_runs.py RUN_DIR [RUN_DIR ...] --png FILE [--probe P] [--title TEXT]
+
+Each panel is labelled with the run folder's name and its mean period peak (peaks of
+[k T, (k+1) T) for k >= 1, T from --omega, default 4.49 rad/s). Uses Debian's /usr/bin/python3
+with numpy and matplotlib.
+"""
+import argparse
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def mean_period_peak(t, p, period):
+    peaks, k = [], 1
+    while (k + 1) * period <= t[-1] + 1e-9:
+        m = (t >= k * period) & (t < (k + 1) * period)
+        peaks.append(p[m].max())
+        k += 1
+    return float(np.mean(peaks)) if peaks else float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--png", required=True)
+    ap.add_argument("--probe", default="P")
+    ap.add_argument("--omega", type=float, default=4.49)
+    ap.add_argument("--title", default=None)
+    args = ap.parse_args()
+    period = 2 * math.pi / args.omega
+    fig, axes = plt.subplots(len(args.runs), 1, figsize=(10, 1.9 * len(args.runs)), sharex=True, sharey=True)
+    for ax, run in zip(np.atleast_1d(axes), args.runs):
+        with open(os.path.join(run, "probes.csv")) as f:
+            names = f.readline().strip().split(",")
+        data = np.loadtxt(os.path.join(run, "probes.csv"), delimiter=",", skiprows=1)
+        t, p = data[:, 0], data[:, names.index(args.probe)]
+        label = os.path.basename(os.path.normpath(run))
+        ax.plot(t, p, lw=0.7)
+        ax.set_title(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa", fontsize=9, loc="left")
+        ax.set_ylabel("P (Pa)")
+        ax.grid(alpha=0.3)
+    np.atleast_1d(axes)[-1].set_xlabel("time (s)")
+    if args.title:
+        fig.suptitle(args.title)
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=110)
+    print(f"plot_runs: wrote {args.png}")
+
+
+main()
