@@ -3,8 +3,11 @@
 
 usage: scripts/plot_runs.py RUN_DIR [RUN_DIR ...] --png FILE [--probe P] [--title TEXT]
 
-Each panel is labelled with the run folder's name and its mean period peak (peaks of
-[k T, (k+1) T) for k >= 1, T from --omega, default 4.49 rad/s). Uses Debian's /usr/bin/python3
+Each panel is labelled with the run folder's name, its mean period peak (peaks of
+[k T, (k+1) T) for k >= 1, T from --omega, default 4.49 rad/s) and its pressure amplitude: half
+the peak-to-peak range of each such period of the 0.05 s running mean (so that particle noise
+does not set the extremes), averaged over the periods. The amplitudes and their ratios to the
+first run's are also printed. Uses Debian's /usr/bin/python3
 with numpy and matplotlib.
 """
 import argparse
@@ -27,6 +30,17 @@ def mean_period_peak(t, p, period):
     return float(np.mean(peaks)) if peaks else float("nan")
 
 
+def amplitude(t, p, period):
+    w = max(1, int(round(0.05 / (t[1] - t[0]))))
+    smooth = np.convolve(p, np.ones(w) / w, mode="same")
+    amps, k = [], 1
+    while (k + 1) * period <= t[-1] - 0.05:
+        m = (t >= k * period) & (t < (k + 1) * period)
+        amps.append(0.5 * (smooth[m].max() - smooth[m].min()))
+        k += 1
+    return float(np.mean(amps)) if amps else float("nan")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -37,6 +51,7 @@ def main():
     args = ap.parse_args()
     period = 2 * math.pi / args.omega
     fig, axes = plt.subplots(len(args.runs), 1, figsize=(10, 1.9 * len(args.runs)), sharex=True, sharey=True)
+    first = None
     for ax, run in zip(np.atleast_1d(axes), args.runs):
         with open(os.path.join(run, "probes.csv")) as f:
             names = f.readline().strip().split(",")
@@ -44,7 +59,12 @@ def main():
         t, p = data[:, 0], data[:, names.index(args.probe)]
         label = os.path.basename(os.path.normpath(run))
         ax.plot(t, p, lw=0.7)
-        ax.set_title(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa", fontsize=9, loc="left")
+        amp = amplitude(t, p, period)
+        first = first or amp
+        print(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa "
+              f"({amp / first:.2f} of the first run's)")
+        ax.set_title(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa",
+                     fontsize=9, loc="left")
         ax.set_ylabel("P (Pa)")
         ax.grid(alpha=0.3)
     np.atleast_1d(axes)[-1].set_xlabel("time (s)")
