@@ -7,7 +7,8 @@ Each panel is labelled with the run folder's name, its mean period peak (peaks o
 [k T, (k+1) T) for k >= 1, T from --omega, default 4.49 rad/s) and its pressure amplitude: half
 the peak-to-peak range of each such period of the 0.05 s running mean (so that particle noise
 does not set the extremes), averaged over the periods. The amplitudes and their ratios to the
-first run's are also printed. Uses Debian's /usr/bin/python3
+first run's are also printed, with the high-frequency RMS (P minus its 0.1 s running mean, from
+the second period on). Uses Debian's /usr/bin/python3
 with numpy and matplotlib.
 """
 import argparse
@@ -41,6 +42,14 @@ def amplitude(t, p, period):
     return float(np.mean(amps)) if amps else float("nan")
 
 
+def high_frequency_rms(t, p, start):
+    """RMS of P minus its 0.1 s running mean over [start, end - 0.1 s]: the pressure's roughness."""
+    w = max(1, int(round(0.1 / (t[1] - t[0]))))
+    smooth = np.convolve(p, np.ones(w) / w, mode="same")
+    m = (t >= start) & (t <= t[-1] - 0.1)
+    return float(np.sqrt(np.mean((p[m] - smooth[m]) ** 2)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -62,7 +71,7 @@ def main():
         amp = amplitude(t, p, period)
         first = first or amp
         print(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa "
-              f"({amp / first:.2f} of the first run's)")
+              f"({amp / first:.2f} of the first run's), high-frequency RMS {high_frequency_rms(t, p, period):.1f} Pa")
         ax.set_title(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa",
                      fontsize=9, loc="left")
         ax.set_ylabel("P (Pa)")
