@@ -46,4 +46,6 @@ bool Communicator::any(bool v) const {
   return out != 0;
 }
 
+void Communicator::barrier() const { MPI_Barrier(m_comm); }
+
 } // namespace mps

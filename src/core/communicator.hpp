@@ -30,6 +30,8 @@ public:
   /// Exclusive prefix sum: the sum of `v` over ranks below this one (0 on rank 0).
   std::int64_t exclusiveScan(std::int64_t v) const;
   bool any(bool v) const;
+  /// Waits until every rank got here (e.g. rank 0 made a folder the others will use).
+  void barrier() const;
 
 private:
   MPI_Comm m_comm;

@@ -55,7 +55,7 @@ std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &pa
   std::snprintf(name, sizeof name, "checkpoint_%07ld.h5", state.step);
   const std::string folder = output_dir + "/checkpoints", path = folder + "/" + name, partial = path + ".partial";
   if (comm.isRoot()) fs::create_directories(folder);
-  comm.any(false); // the folder exists before any rank opens the file
+  comm.barrier(); // the folder exists before any rank opens the file
   const std::size_t n = particles.ownedCount();
   {
     Hdf5File file(partial, Hdf5File::Mode::Create, comm);

@@ -73,8 +73,10 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
   record.walls_file = m_walls_file;
   record.wall_count = m_wall_count;
   Hdf5File file(m_dir + "/" + record.step_file, Hdf5File::Mode::Create, m_comm);
-  writeFluid(file, particles, record.bytes);
-  writeWallState(file, particles, record.bytes);
+  double local_bytes = 0.0; // this rank's rows; summed over the ranks below
+  writeFluid(file, particles, local_bytes);
+  writeWallState(file, particles, local_bytes);
+  record.bytes = m_comm.sum(local_bytes);
   file.createGroup("/tank");
   const Mat3 &r = pose.rotation;
   file.writeSmall("/tank/rotation", {r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)});
@@ -86,62 +88,55 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
   return record;
 }
 
+namespace {
+
+/// Writes get(i) of the listed particles as a row dataset; returns this rank's bytes.
+template <class T, class Get>
+double writeColumn(Hdf5File &file, const std::string &name, const std::vector<std::size_t> &index, Get get) {
+  const std::vector<T> values = pick<T>(index, get);
+  file.writeRows(name, values.data(), values.size());
+  return static_cast<double>(sizeof(T) * values.size());
+}
+
+/// The same for a vector per particle, written as (N, 3).
+template <class Get>
+double writeVectors(Hdf5File &file, const std::string &name, const std::vector<std::size_t> &index, Get get) {
+  const std::vector<double> values = flatten(pick<Vec3>(index, get));
+  file.writeRows(name, values.data(), index.size(), 3);
+  return static_cast<double>(sizeof(double) * values.size());
+}
+
+} // namespace
+
 void FieldWriter::writeFluid(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
   const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
-  const std::size_t n = fluid.size();
+  const int rank = m_comm.rank();
   file.createGroup("/fluid");
-  const std::vector<double> position = flatten(pick<Vec3>(fluid, [&](std::size_t i) { return particles.position()[i]; }));
-  file.writeRows("/fluid/position", position.data(), n, 3);
-  bytes += 24.0 * n;
-  if (m_fields.velocity) {
-    const std::vector<double> v = flatten(pick<Vec3>(fluid, [&](std::size_t i) { return particles.velocity()[i]; }));
-    file.writeRows("/fluid/velocity", v.data(), n, 3);
-    bytes += 24.0 * n;
-  }
-  if (m_fields.pressure) {
-    const auto p = pick<double>(fluid, [&](std::size_t i) { return particles.pressure()[i]; });
-    file.writeRows("/fluid/pressure", p.data(), n);
-    bytes += 8.0 * n;
-  }
-  if (m_fields.number_density) {
-    const auto ratio = pick<double>(fluid, [&](std::size_t i) { return particles.numberDensity()[i] / m_n0; });
-    file.writeRows("/fluid/number_density_ratio", ratio.data(), n);
-    bytes += 8.0 * n;
-  }
-  if (m_fields.kind) {
-    const auto kind = pick<std::uint8_t>(fluid, [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 1 : 0); });
-    file.writeRows("/fluid/kind", kind.data(), n);
-    bytes += 1.0 * n;
-  }
-  if (m_fields.owner) {
-    const std::vector<std::int32_t> owner(n, m_comm.rank());
-    file.writeRows("/fluid/owner", owner.data(), n);
-    bytes += 4.0 * n;
-  }
-  if (m_fields.id) {
-    const auto id = pick<std::int64_t>(fluid, [&](std::size_t i) { return particles.globalId()[i]; });
-    file.writeRows("/fluid/id", id.data(), n);
-    bytes += 8.0 * n;
-  }
-  bytes = m_comm.sum(bytes);
+  bytes += writeVectors(file, "/fluid/position", fluid, [&](std::size_t i) { return particles.position()[i]; });
+  if (m_fields.velocity)
+    bytes += writeVectors(file, "/fluid/velocity", fluid, [&](std::size_t i) { return particles.velocity()[i]; });
+  if (m_fields.pressure)
+    bytes += writeColumn<double>(file, "/fluid/pressure", fluid, [&](std::size_t i) { return particles.pressure()[i]; });
+  if (m_fields.number_density)
+    bytes += writeColumn<double>(file, "/fluid/number_density_ratio", fluid,
+                                 [&](std::size_t i) { return particles.numberDensity()[i] / m_n0; });
+  if (m_fields.kind)
+    bytes += writeColumn<std::uint8_t>(file, "/fluid/kind", fluid,
+                                       [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 1 : 0); });
+  if (m_fields.owner)
+    bytes += writeColumn<std::int32_t>(file, "/fluid/owner", fluid, [&](std::size_t) { return rank; });
+  if (m_fields.id)
+    bytes += writeColumn<std::int64_t>(file, "/fluid/id", fluid, [&](std::size_t i) { return particles.globalId()[i]; });
 }
 
 void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
   const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
-  const std::size_t n = wall.size();
-  double local = 0.0;
   file.createGroup("/wall");
-  if (m_fields.pressure) {
-    const auto p = pick<double>(wall, [&](std::size_t i) { return particles.pressure()[i]; });
-    file.writeRows("/wall/pressure", p.data(), n);
-    local += 8.0 * n;
-  }
-  if (m_fields.kind) {
-    const auto kind = pick<std::uint8_t>(wall, [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 3 : 2); });
-    file.writeRows("/wall/kind", kind.data(), n);
-    local += 1.0 * n;
-  }
-  bytes += m_comm.sum(local);
+  if (m_fields.pressure)
+    bytes += writeColumn<double>(file, "/wall/pressure", wall, [&](std::size_t i) { return particles.pressure()[i]; });
+  if (m_fields.kind)
+    bytes += writeColumn<std::uint8_t>(file, "/wall/kind", wall,
+                                       [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 3 : 2); });
 }
 
 void FieldWriter::writeWalls(const ParticleSet &particles, long step) {

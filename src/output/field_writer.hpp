@@ -52,6 +52,7 @@ public:
 
 private:
   void writeWalls(const ParticleSet &particles, long step);
+  /// Each adds this rank's bytes written to `bytes`.
   void writeFluid(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
   void writeWallState(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
 

@@ -39,7 +39,7 @@ std::string scratchFolder(const Communicator &comm, const char *name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }
-  comm.any(false); // the folder exists before any rank goes on
+  comm.barrier(); // the folder exists before any rank goes on
   return dir;
 }
 

@@ -22,7 +22,7 @@ const std::string kValid = "-tank_length 0.8 -tank_width 0.35 -tank_height 0.5 -
                            "-particles_spacing 0.025 -time_end 1 -time_dt 1e-3 ";
 
 /// Reads a case from an options string in a private database.
-CaseConfig readFrom(const std::string &options) {
+CaseConfig readFrom(const std::string &options, const std::string &case_file = "cases/test_case.yaml") {
   PetscOptions db;
   REQUIRE(PetscOptionsCreate(&db) == 0);
   REQUIRE(PetscOptionsInsertString(db, options.c_str()) == 0);
@@ -31,7 +31,7 @@ CaseConfig readFrom(const std::string &options) {
     ~Guard() { PetscOptionsDestroy(&db); }
   } guard{db};
   rejectUnknownCaseOptions(db);
-  return readCaseConfig("cases/test_case.yaml", db);
+  return readCaseConfig(case_file, db);
 }
 
 std::string errorOf(const std::string &options) {
@@ -121,17 +121,7 @@ TEST_CASE("motion.file: read relative to the case folder, must cover the run, on
   std::filesystem::create_directories(dir / "data");
   std::ofstream(dir / "data" / "pulse.csv") << "time,surge,roll\n0,0,0\n0.5,0.01,1\n1.0,0.02,2\n1.5,0.01,1\n2.0,0,0\n";
   const std::string case_file = (dir / "case.yaml").string();
-  auto read = [&](const std::string &options) {
-    PetscOptions db;
-    REQUIRE(PetscOptionsCreate(&db) == 0);
-    REQUIRE(PetscOptionsInsertString(db, options.c_str()) == 0);
-    struct Guard {
-      PetscOptions &db;
-      ~Guard() { PetscOptionsDestroy(&db); }
-    } guard{db};
-    rejectUnknownCaseOptions(db);
-    return readCaseConfig(case_file, db);
-  };
+  auto read = [&](const std::string &options) { return readFrom(options, case_file); };
   auto error = [&](const std::string &options) -> std::string {
     try {
       read(options);
