@@ -9,7 +9,9 @@
 # bottom, the sensor at 0.093 m, and the tank follows the measured angle, about 4 deg at 3.84 rad/s
 # (0.85 of the natural period); 3.29 rad/s is about omega_1 = 3.2775 rad/s of linear theory itself.
 # Resolution: the paper's, l0 = 0.005 m (the paper: 726 112 particles), dt = 5e-4 s; a cluster case,
-# roll_delorme_coarse.yaml runs in minutes.
+# roll_delorme_coarse.yaml runs in minutes. At l0 = 0.005 m the depth is 18.6 layers: the lattice
+# fills 18, i.e. 0.090 m of water, 3.2 % short (mpslosh warns at start-up); with the walls that is
+# 734 700 particles, close to the paper's count.
 tank: {length: 0.9, width: 0.62, height: 0.508}
 fluid: {depth: 0.093, density: 1000, viscosity: 1.0e-6}
 gravity: 9.81

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Probe histories of several runs, one panel each, on one time axis (for case comparisons).
 
-usage: scripts/plot_runs.py RUN_DIR [RUN_DIR ...] --png FILE [--probe P] [--title TEXT]
+usage: scripts/plot_runs.py RUN_DIR [RUN_DIR ...] --png FILE [--probe P] [--title TEXT] [--until T]
 
 Each panel is labelled with the run folder's name, its mean period peak (peaks of
 [k T, (k+1) T) for k >= 1, T from --omega, default 4.49 rad/s) and its pressure amplitude: half
@@ -57,6 +57,8 @@ def main():
     ap.add_argument("--probe", default="P")
     ap.add_argument("--omega", type=float, default=4.49)
     ap.add_argument("--title", default=None)
+    ap.add_argument("--until", type=float, default=None,
+                    help="use only t <= UNTIL s, so that runs of different lengths share one window")
     args = ap.parse_args()
     period = 2 * math.pi / args.omega
     fig, axes = plt.subplots(len(args.runs), 1, figsize=(10, 1.9 * len(args.runs)), sharex=True, sharey=True)
@@ -65,6 +67,8 @@ def main():
         with open(os.path.join(run, "probes.csv")) as f:
             names = f.readline().strip().split(",")
         data = np.loadtxt(os.path.join(run, "probes.csv"), delimiter=",", skiprows=1)
+        if args.until is not None:
+            data = data[data[:, 0] <= args.until + 1e-9]
         t, p = data[:, 0], data[:, names.index(args.probe)]
         label = os.path.basename(os.path.normpath(run))
         ax.plot(t, p, lw=0.7)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mps {
 
@@ -35,6 +36,45 @@ int TankLattice::layerOf(int axis, int index) const {
   if (i < 0) return -i - 1;
   if (i < m_interior[axis]) return -1;
   return i - m_interior[axis];
+}
+
+double TankLattice::sideMisfit(int axis) const { return m_side[axis] / m_spacing - m_interior[axis]; }
+
+double TankLattice::fluidShortfall(int axis) const {
+  const double eps = 1e-6;
+  const double first = std::ceil(m_fluid_lo[axis] / m_spacing - eps);
+  const double end = std::min<double>(m_interior[axis], std::floor(m_fluid_hi[axis] / m_spacing + eps));
+  const double filled = std::max(0.0, end - first);
+  return (m_fluid_hi[axis] - m_fluid_lo[axis]) / m_spacing - filled;
+}
+
+std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
+  static const char *side_name[3] = {"length", "width", "height"};
+  std::vector<std::string> notes;
+  char line[320];
+  for (int d = 0; d < 3; ++d) {
+    const double misfit = sideMisfit(d);
+    if (misfit <= tolerance) continue;
+    const int n = m_interior[d];
+    std::snprintf(line, sizeof line,
+                  "tank %s %g m is %.2f l0, no whole number: the wall layer beyond %c = %g m is %.2f l0 from the "
+                  "last interior point instead of 1 (l0 = %.6g or %.6g m fits)",
+                  side_name[d], m_side[d], n + misfit, "xyz"[d], m_side[d], 1 + misfit, m_side[d] / (n + 1),
+                  m_side[d] / n);
+    notes.emplace_back(line);
+  }
+  for (int d = 0; d < 3; ++d) {
+    const double shortfall = fluidShortfall(d);
+    const bool spans_side = m_fluid_lo[d] <= 0 && m_fluid_hi[d] >= m_side[d] * (1 - 1e-12);
+    if (shortfall <= tolerance || (spans_side && sideMisfit(d) > tolerance)) continue; // said above
+    const double extent = m_fluid_hi[d] - m_fluid_lo[d];
+    std::snprintf(line, sizeof line,
+                  "fluid extent along %c of %g m holds %.0f particle layers, %g m: %.1f %% less fluid than asked",
+                  "xyz"[d], extent, extent / m_spacing - shortfall, extent - shortfall * m_spacing,
+                  100.0 * shortfall * m_spacing / extent);
+    notes.emplace_back(line);
+  }
+  return notes;
 }
 
 void TankLattice::forEachParticle(const Visitor &visit) const {

@@ -276,6 +276,7 @@ void SimulationRun::announce() const {
               static_cast<long long>(m_totals.fluid), static_cast<long long>(m_totals.wall),
               static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.time_end,
               m_config.stepCount(), m_config.courant > 0 ? "; dt shrinks where the Courant limit needs it" : "");
+  for (const std::string &note : m_stepper.lattice().fitNotes()) std::printf("mpslosh: warning: %s\n", note.c_str());
   std::fflush(stdout);
 }
 

@@ -54,6 +54,7 @@ public:
   const StageTimers &timers() const { return m_timers; }
   StageTimers &timers() { return m_timers; } ///< the run loop times its output stages here too
   const TankMotion &motion() const { return m_motion; }
+  const TankLattice &lattice() const { return m_lattice; }
   std::int64_t globalCount(ParticleKind kind) const;
   /// Fluid particles outside the tank (after the wall safety net: 0 unless the run broke).
   std::int64_t particlesOutsideTank() const;
