@@ -233,11 +233,37 @@ def fit_harmonics(t, y, omegas):
     return out
 
 
-def upward_crossing_period(t, y):
-    """Mean spacing of the upward zero crossings of y - mean(y) (linear interpolation); crossing times."""
+SMOOTHING_S = 0.2
+HYSTERESIS = 0.1  # of the largest excursion: a free-decay crossing must swing beyond 10 % of it
+
+
+def running_mean(t, y, width):
+    """Centred running mean over width seconds; NaN in the half window at each end."""
+    w = max(3, int(round(width / (t[1] - t[0]))) | 1)
+    out = np.full(len(y), np.nan)
+    out[w // 2:len(y) - w // 2] = np.convolve(y, np.ones(w) / w, mode="valid")
+    return out
+
+
+def upward_crossing_period(t, y, hysteresis=0.0):
+    """Mean spacing of the upward zero crossings of y - mean(y) (linear interpolation); crossing times.
+
+    With hysteresis h > 0 a crossing counts only once y has been below -h since the last one and
+    then rises above +h (h as a fraction of max |y - mean|): noise around zero adds no crossings.
+    """
     y = y - np.mean(y)
-    up = np.where((y[:-1] < 0) & (y[1:] >= 0))[0]
-    times = [t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i]) for i in up]
+    h = hysteresis * float(np.max(np.abs(y))) if len(y) else 0.0
+    times, armed = [], h == 0.0
+    for i in range(len(y) - 1):
+        if y[i] < -h:
+            armed = True
+        if armed and y[i] < 0 <= y[i + 1]:
+            j = i + 1
+            while h > 0 and j < len(y) and -h <= y[j] <= h:
+                j += 1
+            if j < len(y) and y[j] > h or h == 0:
+                times.append(t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i]))
+                armed = h == 0.0
     return (float(np.mean(np.diff(times))) if len(times) > 1 else None), [float(v) for v in times]
 
 
@@ -349,11 +375,18 @@ def free_decay(data, config, ref_dir, settle=0.8):
         if name == "time":
             continue
         y = data[name] - (depth if name.startswith("gauge_") else 0.0)
-        period, crossings = upward_crossing_period(t[m], y[m])
-        entry = {"upward_crossings_s": crossings, "period_s": period,
-                 "period_error_rel": (period * w1 / (2 * math.pi) - 1) if period else None}
+        # Crossings of the running mean over SMOOTHING_S: the particle noise alone crosses the
+        # mean many times a period (the raw signal gave 0.43 s against T1 = 1.17 s).
+        smooth = running_mean(t, y, SMOOTHING_S)
+        valid = m & np.isfinite(smooth)
+        period, crossings = upward_crossing_period(t[valid], smooth[valid], hysteresis=HYSTERESIS)
+        first = crossings[1] - crossings[0] if len(crossings) > 1 else None
+        entry = {"upward_crossings_s": crossings, "smoothing_s": SMOOTHING_S, "hysteresis": HYSTERESIS,
+                 "period_s": period,
+                 "period_error_rel": (period * w1 / (2 * math.pi) - 1) if period else None,
+                 "first_period_s": first, "first_period_error_rel": (first * w1 / (2 * math.pi) - 1) if first else None}
         if period:
-            peaks = period_peaks(t[m], y[m] - np.mean(y[m]), period, start=float(crossings[0]))
+            peaks = period_peaks(t[valid], smooth[valid] - np.mean(smooth[valid]), period, start=float(crossings[0]))
             values = [p["peak"] for p in peaks]
             if len(values) > 1 and min(values) > 0:
                 entry["log_decrement"] = float(np.mean(np.log(np.array(values[:-1]) / np.array(values[1:]))))

@@ -54,6 +54,22 @@ def test_fit_and_crossings():
     assert abs(lag["lag_s"] - 0.1) < 0.006
 
 
+def test_noisy_decay_period():
+    # a decaying oscillation of period 1.166 s buried in particle-like noise: the raw crossings
+    # are far too many; the running mean with hysteresis finds the period within 1 %
+    rng = np.random.default_rng(1)
+    t = np.arange(0, 6, 0.002)
+    y = 200 * np.exp(-0.7 * t / 1.166) * np.sin(2 * math.pi * t / 1.166) + rng.normal(0, 30, t.size)
+    raw, _ = validate.upward_crossing_period(t, y)
+    assert raw < 0.5
+    smooth = validate.running_mean(t, y, validate.SMOOTHING_S)
+    ok = np.isfinite(smooth)
+    assert not ok[0] and not ok[-1]
+    period, crossings = validate.upward_crossing_period(t[ok], smooth[ok], hysteresis=validate.HYSTERESIS)
+    assert abs(period / 1.166 - 1) < 0.01, period
+    assert 3 <= len(crossings) <= 5
+
+
 def test_read_resolved(tmp="/tmp/mpslosh_test_resolved.yaml"):
     with open(tmp, "w") as f:
         f.write("# x\ntank: {length: 0.8, width: 0.35, height: 0.5}\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
