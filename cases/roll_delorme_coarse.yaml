@@ -8,15 +8,17 @@
 # the breadth there is 0.062 m (0.62 m here reads as a slip), the axis lies at the centre of the
 # bottom, the sensor at 0.093 m, and the tank follows the measured angle, about 4 deg at 3.84 rad/s
 # (0.85 of the natural period); 3.29 rad/s is about omega_1 = 3.2775 rad/s of linear theory itself.
-# Resolution: coarse, l0 = 0.0155 m (6 particle layers of water, 40 across the breadth, 58.06 along
-# the length), dt = 2e-3 s; the paper's resolution is roll_delorme.yaml. An earlier l0 = 0.02325 m
-# (4 layers) fitted neither the length (38.71 l0) nor the breadth (26.67 l0): the fluid crowded into
-# the 1.7 l0 gaps at the far walls, and a still tank put a fluid particle back on a wall 60 times
-# a step (0 times with whole multiples of l0). mpslosh now warns of such misfits at start-up.
+# Resolution: coarse, l0 = 0.02325 m (4 particle layers of water), dt = 2e-3 s: 5 s in about 4 minutes
+# on 2 cores; the paper's resolution is roll_delorme.yaml. This l0 fits neither the length
+# (38.71 l0) nor the breadth (26.67 l0), and mpslosh warns: the fluid crowds into the 1.7 l0 gaps
+# at the far walls, and a still tank put a fluid particle back on a wall 60 times a step (0 times
+# with whole multiples of l0). l0 = 0.0155 m fits the breadth (40) and depth (6 layers), but is
+# 4 times slower and with time.courant 0.2 stopped at t = 4.25 s on a splash particle (0.55 l0 in
+# one step); run it as  -particles_spacing 0.0155 -time_courant 0.1  (docs/validation.md).
 tank: {length: 0.9, width: 0.62, height: 0.508}
 fluid: {depth: 0.093, density: 1000, viscosity: 1.0e-6}
 gravity: 9.81
-particles: {spacing: 0.0155, skin: 0.8}
+particles: {spacing: 0.02325, skin: 0.8}
 time: {end: 5.0, dt: 2.0e-3}
 motion:
   center: [0.45, 0.31, 0.184]   # the rolling axis O

@@ -486,7 +486,8 @@ def main():
         result["compare"] = compare_runs(data, args.compare, config)
     png = args.png or os.path.join(args.run, "validation.png")
     out = args.json or os.path.join(args.run, "validation.json")
-    plot(curves, f"{summary['case']} (l0 = {summary['spacing']} m, {summary['ranks']} ranks)", png)
+    ranks = summary["ranks"]
+    plot(curves, f"{summary['case']} (l0 = {summary['spacing']:.4g} m, {ranks} rank{'s' if ranks > 1 else ''})", png)
     with open(out, "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(headline(result), indent=1))

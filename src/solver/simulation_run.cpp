@@ -346,9 +346,11 @@ void SimulationRun::progress(const StepFigures &figures, double courant) const {
   if (!m_comm.isRoot() || (step % every != 0 && !m_stepper.finished())) return;
   const double elapsed = MPI_Wtime() - m_loop_started, t = m_stepper.time();
   const double left = elapsed / std::max(1e-12, t - m_first_time) * (m_config.time_end - t);
+  // the step count the run reaches if the present dt holds (the Courant limit may change it)
+  const long expected = step + static_cast<long>(std::ceil(std::max(0.0, m_config.time_end - t) / figures.dt - 1e-9));
   std::printf("step %7ld/%ld  t = %8.4f s  dt = %.2e  CFL = %.3f  umax = %6.3f m/s  ksp = %3d (res %.2e)  "
               "wall %s  left %s\n",
-              step, steps, t, figures.dt, courant, figures.max_velocity, figures.ksp_iterations, figures.ksp_residual,
+              step, expected, t, figures.dt, courant, figures.max_velocity, figures.ksp_iterations, figures.ksp_residual,
               clock(elapsed).c_str(), clock(left).c_str());
   std::fflush(stdout);
 }
