@@ -169,7 +169,24 @@ def check_restart(args):
     checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
     summary = json.load(open(os.path.join(split, "summary.json")))
     checks.append(("the summary counts all steps", summary["steps"] == round(T / summary["dt"]), str(summary["steps"])))
+    checks.append(older_checkpoint_refused(args, half_checkpoint))
     return checks
+
+
+def older_checkpoint_refused(args, checkpoint):
+    """A checkpoint of a version without the time-step state (spacing_dt = [l0, dt]) is one clear error."""
+    old = os.path.join(args.out, "older", "checkpoint_old.h5")
+    os.makedirs(os.path.dirname(old), exist_ok=True)
+    with open(checkpoint, "rb") as src, open(old, "wb") as dst:
+        dst.write(src.read())
+    with h5py.File(old, "r+") as f:
+        spacing_dt = f["/run/spacing_dt"][:2]
+        del f["/run/spacing_dt"]
+        f["/run/spacing_dt"] = spacing_dt
+    r = run(args, ["-output_dir", os.path.join(args.out, "older"), "-time_end", str(args.time_end), "-restart", old])
+    said = [line for line in r.stderr.splitlines() if line.startswith("mpslosh: error:")]
+    ok = r.returncode == 1 and len(said) == 1 and "older mpslosh" in said[0]
+    return ("a checkpoint of an older version: exit 1, one line naming it", ok, f"exit {r.returncode}: {said}")
 
 
 def check_signal(args):

@@ -248,23 +248,23 @@ def running_mean(t, y, width):
 def upward_crossing_period(t, y, hysteresis=0.0):
     """Mean spacing of the upward zero crossings of y - mean(y) (linear interpolation); crossing times.
 
-    With hysteresis h > 0 a crossing counts only once y has been below -h since the last one and
-    then rises above +h (h as a fraction of max |y - mean|): noise around zero adds no crossings.
+    With hysteresis h > 0 (a fraction of max |y - mean|) a crossing counts only when y was below -h
+    before it and rises above +h after it, with no dip below -h between: the last upward crossing
+    of such a swing is taken, so noise around zero adds none.
     """
     y = y - np.mean(y)
     h = hysteresis * float(np.max(np.abs(y))) if len(y) else 0.0
-    times, armed = [], h == 0.0
+    times, armed, crossing = [], h == 0.0, None
     for i in range(len(y) - 1):
         if y[i] < -h:
-            armed = True
-        if armed and y[i] < 0 <= y[i + 1]:
-            j = i + 1
-            while h > 0 and j < len(y) and -h <= y[j] <= h:
-                j += 1
-            if j < len(y) and y[j] > h or h == 0:
-                times.append(t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i]))
-                armed = h == 0.0
-    return (float(np.mean(np.diff(times))) if len(times) > 1 else None), [float(v) for v in times]
+            armed, crossing = True, None
+        if y[i] < 0 <= y[i + 1]:
+            crossing = t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
+        risen = y[i + 1] > h if h > 0 else y[i + 1] >= 0
+        if armed and crossing is not None and risen:
+            times.append(float(crossing))
+            armed, crossing = h == 0.0, None
+    return (float(np.mean(np.diff(times))) if len(times) > 1 else None), times
 
 
 def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):

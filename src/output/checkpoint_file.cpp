@@ -94,6 +94,8 @@ CheckpointState readCheckpoint(const std::string &path, ParticleSet &particles, 
   state.last_partition_step = step.at(2);
   state.totals = file.readSmallReal("/run/totals");
   const std::vector<double> spacing_dt = file.readSmallReal("/run/spacing_dt");
+  if (spacing_dt.size() != 5) // before the Courant limit it held spacing and dt only
+    throw ConfigError("-restart: " + path + " was written by an older mpslosh (no time-step state); start the run afresh");
   state.spacing = spacing_dt.at(0);
   state.dt = spacing_dt.at(1);
   state.step_dt = spacing_dt.at(2);

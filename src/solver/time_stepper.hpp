@@ -44,9 +44,6 @@ public:
   StepFigures advance();
 
   double time() const { return m_time; }
-  /// The time step the next advance() takes: time.dt, or less where the Courant limit
-  /// time.courant l0 / max |u| asks for it, and cut to land on time.end.
-  double dt() const { return m_dt; }
   bool finished() const { return m_time >= m_config.time_end - 1e-9 * m_config.dt; }
   long step() const { return m_step; }
   const ParticleSet &particles() const { return m_particles; }
@@ -126,7 +123,7 @@ private:
   TankKinematics m_kinematics;        ///< of the step being taken
   double m_time = 0.0;
   long m_step = 0;
-  double m_dt = 0.0;
+  double m_dt = 0.0; ///< the next step's dt: time.dt, less where the Courant limit asks, cut to land on time.end
   /// Time and step where m_dt took its value: t = origin time + (step - origin step) dt, so a run
   /// at a fixed dt has t = step dt exactly.
   double m_dt_origin_time = 0.0;
