@@ -12,6 +12,10 @@
           --reference tests/data/roll_spheric10_coarse_peak.json
       runs the case to the end of the stored window and checks the probe's largest pressure in
       the window and its time against the stored value within the stored bands.
+  check_run.py dtchange --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
+      still water: the first step's probe against rho g (d - z) within --first-tolerance (default
+      4 %), and runs to 0.1 s whose last step is cut to 0.9, 0.7 and 0.5 dt against the uncut run
+      within --tolerance (3 %): the PPE source must not depend on how long a step is.
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
       "mpslosh: error: ..." naming the cause.
@@ -61,6 +65,37 @@ def check_hydrostatic(args):
         checks.append(("no particle lost", summary["particles_lost"] == 0, str(summary["particles_lost"])))
         checks.append(("summary has every key", all(k in summary for k in REQUIRED_KEYS),
                        str([k for k in REQUIRED_KEYS if k not in summary])))
+    return checks
+
+
+def check_dt_change(args):
+    os.makedirs(args.out, exist_ok=True)
+    expected = args.density * args.gravity * (args.depth - args.z)
+    dt = 1e-3  # hydrostatic_coarse's time.dt
+    ends = [("first step", dt), ("uncut, 100 steps", 100 * dt)] + \
+        [(f"last step cut to {f} dt", 99 * dt + f * dt) for f in (0.9, 0.7, 0.5)]
+    last = {}
+    checks = []
+    for name, end in ends:
+        out = os.path.join(args.out, name.replace(" ", "_").replace(",", ""))
+        result = run(args, [args.case, "-output_dir", out, "-time_end", repr(end)], timeout=600)
+        checks.append((f"{name}: run exits 0", result.returncode == 0, result.stderr[-300:]))
+        if result.returncode == 0:
+            times, p = read_probe(os.path.join(out, "probes.csv"), "P")
+            last[name] = (times[-1], p[-1])
+            print(f"dtchange: {name}: P = {p[-1]:.1f} Pa at t = {times[-1]:.4f} s")
+    if "first step" in last:
+        error = last["first step"][1] / expected - 1
+        checks.append(("first step within tolerance of rho g (d - z)", abs(error) <= args.first_tolerance,
+                       f"{last['first step'][1]:.1f} Pa against {expected:.1f} Pa: {100 * error:+.2f} % "
+                       f"(tolerance {100 * args.first_tolerance:.0f} %)"))
+    uncut = last.get("uncut, 100 steps")
+    for name, (t, p) in last.items():
+        if not name.startswith("last step cut") or uncut is None:
+            continue
+        error = p / uncut[1] - 1
+        checks.append((f"{name} within tolerance of the uncut run", abs(error) <= args.tolerance,
+                       f"{p:.1f} Pa against {uncut[1]:.1f} Pa: {100 * error:+.2f} %"))
     return checks
 
 
@@ -170,7 +205,7 @@ def check_peak(args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "errors", "reference", "peak"])
+    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -179,13 +214,14 @@ def main():
     parser.add_argument("--mpirun", default="mpirun")
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--tolerance", type=float, default=0.03)
+    parser.add_argument("--first-tolerance", type=float, default=0.04)
     parser.add_argument("--depth", type=float, default=0.25)
     parser.add_argument("--z", type=float, default=0.0575)
     parser.add_argument("--density", type=float, default=1000.0)
     parser.add_argument("--gravity", type=float, default=9.81)
     args = parser.parse_args()
     args.extra = args.run_options.split()
-    modes = {"hydrostatic": check_hydrostatic, "errors": check_errors, "reference": check_reference, "peak": check_peak}
+    modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "errors": check_errors, "reference": check_reference, "peak": check_peak}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

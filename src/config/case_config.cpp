@@ -185,16 +185,24 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   require(c.checkpoint_every >= 0, "output.checkpoint_every must not be negative, got " + str(c.checkpoint_every));
   require(c.checkpoint_keep >= 1, "output.checkpoint_keep must be at least 1");
   c.probe_radius = in.real("output.probe_radius", 2.1);
+  c.probe_footprint = in.real("output.probe_footprint", 1.0);
+  const std::string probe_mode = in.string("output.probe_mode", "wall");
+  require(probe_mode == "wall" || probe_mode == "sphere",
+          "output.probe_mode must be 'wall' (wetted wall particles in the sensor's footprint) or 'sphere' (every "
+          "particle within output.probe_radius), got '" + probe_mode + "'");
+  c.probe_mode = probe_mode == "sphere" ? ProbeMode::Sphere : ProbeMode::Wall;
   c.progress_every = in.integer("output.progress_every", 0);
   require(c.output_every >= 0, "output.every must not be negative, got " + str(c.output_every));
   require(c.probe_every >= 0, "output.probe_every must not be negative, got " + str(c.probe_every));
   require(c.probe_radius > 0, "output.probe_radius must be positive, got " + str(c.probe_radius));
+  require(c.probe_footprint > 0, "output.probe_footprint must be positive, got " + str(c.probe_footprint));
   require(c.progress_every >= 0, "output.progress_every must not be negative");
 
   MpsParameters &m = c.mps;
   m.re_gradient = in.real("mps.re_gradient", m.re_gradient);
   m.re_laplacian = in.real("mps.re_laplacian", m.re_laplacian);
   m.gamma = in.real("mps.gamma", m.gamma);
+  m.density_time_scale = in.real("mps.density_time_scale", m.density_time_scale);
   m.surface_low = in.real("mps.surface_low", m.surface_low);
   m.surface_high = in.real("mps.surface_high", m.surface_high);
   m.surface_asymmetry = in.real("mps.surface_asymmetry", m.surface_asymmetry);
@@ -211,6 +219,8 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   require(m.re_laplacian >= m.re_gradient && m.re_laplacian < 8.0,
           "mps.re_laplacian must lie in [re_gradient, 8) l0, got " + str(m.re_laplacian));
   require(m.gamma >= 0 && m.gamma <= 1, "mps.gamma must lie in [0, 1], got " + str(m.gamma));
+  require(m.density_time_scale >= 0, "mps.density_time_scale must not be negative (0: time.dt), got " +
+                                         str(m.density_time_scale));
   require(m.surface_low > 0 && m.surface_low <= m.surface_high && m.surface_high <= 1.0,
           "need 0 < mps.surface_low <= mps.surface_high <= 1");
   require(m.surface_asymmetry > 0, "mps.surface_asymmetry must be positive");
@@ -304,9 +314,10 @@ std::string toYaml(const CaseConfig &c) {
   y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", fields: [" << fields
     << "], checkpoint_every: " << c.checkpoint_every << ", checkpoint_keep: " << c.checkpoint_keep
     << ", probe_every: " << c.probe_every
-    << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";
+    << ", probe_mode: " << (c.probe_mode == ProbeMode::Sphere ? "sphere" : "wall")
+    << ", probe_footprint: " << c.probe_footprint << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";
   y << "mps: {re_gradient: " << c.mps.re_gradient << ", re_laplacian: " << c.mps.re_laplacian
-    << ", gamma: " << c.mps.gamma << ", surface_low: " << c.mps.surface_low << ", surface_high: " << c.mps.surface_high
+    << ", gamma: " << c.mps.gamma << ", density_time_scale: " << c.mps.density_time_scale << ", surface_low: " << c.mps.surface_low << ", surface_high: " << c.mps.surface_high
     << ", surface_asymmetry: " << c.mps.surface_asymmetry
     << ", collision_distance: " << c.mps.collision_distance << ", collision_restitution: " << c.mps.collision_restitution
     << ", gradient: " << (c.mps.gradient_form == GradientForm::Minimum ? "minimum" : "conservative")

@@ -35,6 +35,12 @@ struct MotionConfig {
   bool fromTable(int dof) const { return !table.empty() && table.has(dof); }
 };
 
+/// How a pressure probe reads the particles (output.probe_mode).
+enum class ProbeMode {
+  Wall,   ///< wetted first-layer wall particles within the footprint disc on the probe's wall
+  Sphere, ///< every fluid and wall particle within output.probe_radius (kernel-weighted)
+};
+
 struct Probe {
   std::string name;
   Vec3 position; ///< tank frame
@@ -50,6 +56,7 @@ struct MpsParameters {
   double re_gradient = 2.1;   ///< l0; number density, gradient, divergence, F (paper sec. 2.2)
   double re_laplacian = 4.01; ///< l0; Laplacian (paper sec. 2.2)
   double gamma = 0.01;        ///< mixed-source blending, paper eq. 8
+  double density_time_scale = 0.0; ///< s; tau of eq. 8's density term (0: time.dt), fixed whatever dt a step takes
   double surface_low = 0.8;   ///< n/n0 below which a particle is surface (paper sec. 2.5)
   double surface_high = 0.97; ///< n/n0 at or above which a particle is interior
   double surface_asymmetry = 0.9; ///< |F| threshold as a fraction of |F|0, paper eq. 11
@@ -87,7 +94,9 @@ struct CaseConfig {
   int checkpoint_keep = 2;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
   std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
   double probe_every = 0.0;
-  double probe_radius = 2.1; ///< l0
+  ProbeMode probe_mode = ProbeMode::Wall;
+  double probe_footprint = 1.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)
+  double probe_radius = 2.1; ///< l0; radius of the averaging sphere (probe_mode sphere)
   int progress_every = 0;    ///< steps; 0: about 100 lines per run
 
   MpsParameters mps;

@@ -6,12 +6,16 @@
 
 namespace mps {
 
-int TankLattice::layersFor(double re_gradient) { return 1 + static_cast<int>(std::floor(re_gradient)); }
+int TankLattice::layersFor(double re) { return 1 + static_cast<int>(std::floor(re)); }
 
 TankLattice::TankLattice(const CaseConfig &config)
-    : m_spacing(config.spacing), m_layers(layersFor(config.mps.re_gradient)), m_side(config.tank_size),
-      m_fluid_lo(config.fluid_lo), m_fluid_hi(config.fluid_hi) {
-  for (int d = 0; d < 3; ++d) m_interior[d] = std::max(1, static_cast<int>(std::floor(m_side[d] / m_spacing + 1e-6)));
+    : m_spacing(config.spacing), m_layers(layersFor(std::max(config.mps.re_gradient, config.mps.re_laplacian))),
+      m_side(config.tank_size), m_fluid_lo(config.fluid_lo), m_fluid_hi(config.fluid_hi) {
+  for (int d = 0; d < 3; ++d) {
+    m_interior[d] = std::max(1, static_cast<int>(std::floor(m_side[d] / m_spacing + 1e-6)));
+    // x and y: the misfit is shared by the two walls; z: the fluid stands on the floor
+    m_offset[d] = d < 2 ? 0.5 * sideMisfit(d) * m_spacing : 0.0;
+  }
 }
 
 Vec3 TankLattice::boundsLow() const {
@@ -27,7 +31,7 @@ Vec3 TankLattice::boundsHigh() const {
 double TankLattice::coordinate(int axis, int index) const {
   const int i = index - m_layers;
   if (i < 0) return (i + 0.5) * m_spacing;
-  if (i < m_interior[axis]) return (i + 0.5) * m_spacing;
+  if (i < m_interior[axis]) return (i + 0.5) * m_spacing + m_offset[axis];
   return m_side[axis] + (i - m_interior[axis] + 0.5) * m_spacing;
 }
 
@@ -42,8 +46,9 @@ double TankLattice::sideMisfit(int axis) const { return m_side[axis] / m_spacing
 
 double TankLattice::fluidShortfall(int axis) const {
   const double eps = 1e-6;
-  const double first = std::ceil(m_fluid_lo[axis] / m_spacing - eps);
-  const double end = std::min<double>(m_interior[axis], std::floor(m_fluid_hi[axis] / m_spacing + eps));
+  const double first = std::ceil((m_fluid_lo[axis] - m_offset[axis]) / m_spacing - eps);
+  const double end =
+      std::min<double>(m_interior[axis], std::floor((m_fluid_hi[axis] - m_offset[axis]) / m_spacing + eps));
   const double filled = std::max(0.0, end - first);
   return (m_fluid_hi[axis] - m_fluid_lo[axis]) / m_spacing - filled;
 }
@@ -56,11 +61,18 @@ std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
     const double misfit = sideMisfit(d);
     if (misfit <= tolerance) continue;
     const int n = m_interior[d];
-    std::snprintf(line, sizeof line,
-                  "tank %s %g m is %.2f l0, no whole number: the wall layer beyond %c = %g m is %.2f l0 from the "
-                  "last interior point instead of 1 (l0 = %.6g or %.6g m fits)",
-                  side_name[d], m_side[d], n + misfit, "xyz"[d], m_side[d], 1 + misfit, m_side[d] / (n + 1),
-                  m_side[d] / n);
+    if (d < 2)
+      std::snprintf(line, sizeof line,
+                    "tank %s %g m is %.2f l0, no whole number: each wall layer along %c is %.2f l0 from the nearest "
+                    "interior point instead of 1 (l0 = %.6g or %.6g m fits)",
+                    side_name[d], m_side[d], n + misfit, "xyz"[d], 1 + 0.5 * misfit, m_side[d] / (n + 1),
+                    m_side[d] / n);
+    else
+      std::snprintf(line, sizeof line,
+                    "tank %s %g m is %.2f l0, no whole number: the wall layer beyond %c = %g m is %.2f l0 from the "
+                    "last interior point instead of 1 (l0 = %.6g or %.6g m fits)",
+                    side_name[d], m_side[d], n + misfit, "xyz"[d], m_side[d], 1 + misfit, m_side[d] / (n + 1),
+                    m_side[d] / n);
     notes.emplace_back(line);
   }
   for (int d = 0; d < 3; ++d) {

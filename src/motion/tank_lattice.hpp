@@ -1,15 +1,18 @@
 #pragma once
 // TankLattice: the initial particle arrangement of a case in the tank frame.
 //
-// Per axis the coordinates are the interior points (i + 1/2) l0, i = 0 .. n-1, with
+// Per axis the coordinates are the interior points (i + 1/2) l0 + o, i = 0 .. n-1, with
 // n = floor(side / l0), and the wall layers k = 0 .. layers-1 at -(k + 1/2) l0 and
 // side + (k + 1/2) l0. A point outside the interior on any axis is a wall point; its layer
 // is the largest layer index over those axes: layer 0 is a Wall particle (pressure solved),
-// deeper layers are Dummy particles (number density only). The wall surfaces lie at 0 and
-// at the side length; when a side is no whole multiple of l0 the last interior point sits
-// between l0/2 and 3 l0/2 from that wall (fitNotes() says so at start-up: fluid then crowds
-// into the wider gap and is clamped at the wall plane). Fluid fills the interior points whose l0-cube
-// lies inside the fluid box.
+// deeper layers are Dummy particles (number density only). layers = 1 + floor(max(re_gradient,
+// re_laplacian)), 5 at the paper's 4.01 l0, so that the Laplacian row of a first-layer wall
+// particle (eq. 6) finds a full lattice behind it. The wall surfaces lie at 0 and at the side
+// length. When a side is no whole multiple of l0 (misfit m l0, 0 <= m < 1), the interior
+// along x and y is shifted by o = m l0 / 2, so both walls stand (1 + m/2) l0 from the nearest
+// interior point; along z, o = 0 (the fluid stands on the floor, the ceiling takes the misfit).
+// fitNotes() says so at start-up. Fluid fills the interior points whose l0-cube lies inside
+// the fluid box.
 //
 // Global ids number the full lattice (walls included) in x-fastest order, so they do not
 // depend on how many ranks create the particles.
@@ -36,11 +39,13 @@ public:
   void forEachParticle(const Visitor &visit) const;
 
   /// Wall layers (1 pressure layer plus dummies) needed so that a first-layer wall particle
-  /// has a full number density: 1 + floor(re_gradient).
-  static int layersFor(double re_gradient);
+  /// has a full neighbourhood within support radius re (in l0): 1 + floor(re).
+  static int layersFor(double re);
+  int layers() const { return m_layers; }
 
   /// Tank side along axis in l0 minus the interior points n: 0 when the side is a whole
-  /// multiple of l0; otherwise the far wall has that much more gap (in l0) than the near one.
+  /// multiple of l0; otherwise the walls have that much more gap (in l0) between them, shared
+  /// along x and y, at the ceiling along z.
   double sideMisfit(int axis) const;
   /// Extent of the fluid block along axis that the lattice leaves empty (in l0): the
   /// requested extent minus the whole l0-cubes that fit in it.
@@ -58,6 +63,7 @@ private:
   int m_layers;
   Vec3 m_side;
   std::array<int, 3> m_interior{};
+  Vec3 m_offset; ///< shift of the interior points: half the side misfit along x and y, 0 along z
   Vec3 m_fluid_lo, m_fluid_hi;
 };
 

@@ -77,6 +77,7 @@ std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &pa
     file.writeSmall("/run/totals", state.totals);
     file.writeSmall("/run/spacing_dt", std::vector<double>{state.spacing, state.dt, state.step_dt, state.dt_origin_time,
                                                            static_cast<double>(state.dt_origin_step)});
+    file.writeSmall("/run/previous_dt", std::vector<double>{state.previous_dt});
   }
   std::string problem;
   if (comm.isRoot() && std::rename(partial.c_str(), path.c_str()) != 0) problem = "cannot rename " + partial;
@@ -101,6 +102,10 @@ CheckpointState readCheckpoint(const std::string &path, ParticleSet &particles, 
   state.step_dt = spacing_dt.at(2);
   state.dt_origin_time = spacing_dt.at(3);
   state.dt_origin_step = static_cast<long>(spacing_dt.at(4));
+  if (!file.exists("/run/previous_dt")) // before the dt-consistent source (and 5 wall layers)
+    throw ConfigError("-restart: " + path + " was written by an older mpslosh (no previous time step, fewer wall "
+                      "layers); start the run afresh");
+  state.previous_dt = file.readSmallReal("/run/previous_dt").at(0);
   const std::int64_t writers = file.rowCount("/particles/rank_counts"), total = file.rowCount("/particles/id");
   std::vector<std::int32_t> counts32;
   file.readRows("/particles/rank_counts", 0, static_cast<std::size_t>(writers), counts32);

@@ -5,7 +5,7 @@
 //   /particles/{position, velocity, pressure, kind, id}  every owned particle, rank by rank
 //   /particles/rank_counts      owned particles per rank when written
 //   /decomposition/cell_owner   the cells' owner map (reused when the rank count is the same)
-//   /run/{time, step, partitions, last_partition_step, totals, spacing_dt}
+//   /run/{time, step, partitions, last_partition_step, totals, spacing_dt, previous_dt}
 //
 // Read back on the same number of ranks, every rank gets exactly the particles it had, in the
 // same order, and the same owner map: the continued run is bitwise the run that did not stop.
@@ -33,6 +33,7 @@ struct CheckpointState {
   double step_dt = 0.0;           ///< the time step the next step takes (Courant limit)
   double dt_origin_time = 0.0;    ///< where step_dt took its value (time = origin + steps dt)
   long dt_origin_step = 0;
+  double previous_dt = 0.0;       ///< the dt of the step that ended here (the source of eq. 8 needs it)
   bool same_layout = false;     ///< read on the writer's number of ranks, with its owner map
 };
 

@@ -204,7 +204,9 @@ class SimulationRun {
 public:
   SimulationRun(const CaseConfig &config, const Communicator &comm)
       : m_config(config), m_comm(comm), m_started(MPI_Wtime()), m_stepper(config, comm),
-        m_probes(config.probes, config.probe_radius * config.spacing), m_gauges(config.gauges, config.spacing),
+        m_probes(config.probes, ProbeSettings{config.probe_mode, config.probe_footprint * config.spacing,
+                                              config.probe_radius * config.spacing, config.tank_size}),
+        m_gauges(config.gauges, config.spacing),
         m_fields(selectFields(config.output_fields)) {
     m_totals.fluid = m_stepper.globalCount(ParticleKind::Fluid);
     m_totals.wall = m_stepper.globalCount(ParticleKind::Wall);
@@ -331,7 +333,8 @@ void SimulationRun::afterStep(const StepFigures &figures) {
   if (m_probes.count() + m_gauges.count() > 0 && isDue(t, m_config.probe_every, dt, m_loop.next_probe)) {
     ScopedStage stage(m_stepper.timers(), Stage::Probes);
     const ParticleSet &particles = m_stepper.particles();
-    m_recorder->record(t, m_probes.count() > 0 ? m_probes.sample(particles, m_comm) : std::vector<double>{},
+    m_recorder->record(t, m_probes.count() > 0 ? m_probes.sample(particles, m_comm, m_stepper.quasiStaticGradient())
+                                               : std::vector<double>{},
                        m_gauges.count() > 0 ? m_gauges.sample(particles, m_comm) : std::vector<double>{});
   }
   if (m_writer && isDue(t, m_config.output_every, dt, m_loop.next_output)) writeFields();

@@ -29,6 +29,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm), m_pressure(m_comm, m_operators) {
   m_dt = config.dt;
+  m_previous_dt = config.dt;
   createParticles();
 }
 
@@ -118,6 +119,7 @@ StepFigures TimeStepper::advance() {
   }
   ++m_step;
   m_time = m_dt_origin_time + static_cast<double>(m_step - m_dt_origin_step) * m_dt;
+  m_previous_dt = m_dt;
 
   StepFigures figures = reduceFigures(clamps);
   figures.dt = m_dt;
@@ -171,6 +173,11 @@ void TimeStepper::evaluateSurface() {
   detectFreeSurface();
 }
 
+QuasiStaticGradient TimeStepper::quasiStaticGradient() const {
+  const TankKinematics k = m_motion.at(m_time);
+  return [this, k](const Vec3 &r) { return m_config.density * m_motion.bodyForce(k, r, Vec3{}); };
+}
+
 TankPose TimeStepper::pose() const {
   const TankKinematics k = m_motion.at(m_time);
   return TankPose{m_time, k.rotation, k.translation, m_motion.center(), k.euler_angles};
@@ -188,6 +195,7 @@ CheckpointState TimeStepper::checkpointState() const {
   state.step_dt = m_dt;
   state.dt_origin_time = m_dt_origin_time;
   state.dt_origin_step = m_dt_origin_step;
+  state.previous_dt = m_previous_dt;
   return state;
 }
 
@@ -198,6 +206,7 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_dt = state.step_dt;
   m_dt_origin_time = state.dt_origin_time;
   m_dt_origin_step = state.dt_origin_step;
+  m_previous_dt = state.previous_dt;
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
     m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step, ownedWork());
@@ -246,6 +255,7 @@ void TimeStepper::predict(const TankKinematics &kinematics) {
   const std::size_t owned = m_particles.ownedCount();
   const double dt = m_dt, nu = m_config.viscosity;
   m_start_position.assign(x.begin(), x.begin() + static_cast<long>(owned));
+  m_start_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
   m_predicted_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
@@ -329,19 +339,23 @@ void TimeStepper::detectFreeSurface() {
 
 PressureSolveReport TimeStepper::solvePressure() {
   const auto &x = m_particles.position();
-  const auto &u = m_particles.velocity();
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
-  const double rho = m_config.density, dt = m_dt, gamma = m_config.mps.gamma;
+  const double rho = m_config.density, gamma = m_config.mps.gamma, tau = densityTimeScale();
   m_pressure.numberRows(m_particles);
   m_halo.gather(m_particles.ppeRow());
   m_rhs.assign(m_particles.ownedCount(), 0.0);
   updateDummyGradient();
+  updateSourceRate();
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
-    const double divergence = m_operators.divergence(x, u, m_neighbors.narrow, i);
-    // mixed source term, eq. (8), less the dummies' known share of the Laplacian
-    m_rhs[i] = (1.0 - gamma) * rho / dt * divergence - gamma * rho / (dt * dt) * (n[i] - n0) / n0 -
+    // mixed source term of eq. (8), consistent for any sequence of steps (ARCHITECTURE.md):
+    //   (1 - gamma) rho div(a) - gamma rho / tau^2 (n* - n0) / n0,
+    // a = u^n / dt_prev + (u* - u^n) / dt (a = f at walls and dummies), tau fixed; at a constant
+    // dt it is (1 - gamma) rho / dt div u* - gamma rho / dt^2 (n* - n0) / n0, the paper's eq. (8).
+    const double divergence = m_operators.divergence(x, m_source_rate, m_neighbors.narrow, i);
+    // less the dummies' known share of the Laplacian (their Neumann extrapolation)
+    m_rhs[i] = (1.0 - gamma) * rho * divergence - gamma * rho / (tau * tau) * (n[i] - n0) / n0 -
                m_operators.dummyLaplacian(x, m_particles.kind(), m_neighbors.wide, i, m_dummy_gradient[i]);
   }
   const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors.wide, m_rhs);
@@ -351,6 +365,32 @@ PressureSolveReport TimeStepper::solvePressure() {
   }
   m_halo.gather(m_particles.pressure());
   return report;
+}
+
+double TimeStepper::densityTimeScale() const {
+  return m_config.mps.density_time_scale > 0 ? m_config.mps.density_time_scale : m_config.dt;
+}
+
+void TimeStepper::updateSourceRate() {
+  // The velocity whose divergence eq. (8) removes, divided by the time it acts over:
+  //  - fluid: u^n / dt_prev + (u* - u^n) / dt. The divergence that the last step left in u^n
+  //    (the gamma share of eq. 8 that it did not project out) is divided by the dt that made it,
+  //    so a standing divergence proportional to dt gives the same pressure after a change of dt.
+  //  - walls and dummies: the body force f at rest, the rate their particles would have if they
+  //    were predicted like fluid (u* = dt f). The wall's Neumann condition dP/dn = rho u*.n / dt
+  //    is imposed by the dummies' extrapolation P_d = P_i + rho f . r_id (dummyLaplacian); with
+  //    u = 0 at the wall the divergence would add the sink rho f . n a second time.
+  const auto &x = m_particles.position();
+  const auto &u = m_particles.velocity();
+  const std::size_t owned = m_particles.ownedCount();
+  m_source_rate.resize(m_particles.size());
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (m_particles.isFluid(i))
+      m_source_rate[i] = (1.0 / m_previous_dt) * m_start_velocity[i] + (1.0 / m_dt) * (u[i] - m_start_velocity[i]);
+    else
+      m_source_rate[i] = m_motion.bodyForce(m_kinematics, x[i], Vec3{});
+  }
+  m_halo.gather(m_source_rate);
 }
 
 void TimeStepper::updateDummyGradient() {

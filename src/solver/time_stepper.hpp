@@ -28,6 +28,7 @@
 #include "parallel/migration_plan.hpp"
 #include "particles/particle_set.hpp"
 #include "ppe/pressure_solver.hpp"
+#include "probes/pressure_probes.hpp"
 #include "solver/run_statistics.hpp"
 #include "solver/stage_timers.hpp"
 
@@ -62,6 +63,9 @@ public:
   /// Number density and free-surface flags at the current positions (step 4 alone), so that
   /// an output before the first step shows them too. advance() recomputes them anyway.
   void evaluateSurface();
+  /// rho f at a point at rest in the tank at the current time: the pressure gradient of the fluid
+  /// at rest, along which the probes carry a wall particle's pressure to the probe point.
+  QuasiStaticGradient quasiStaticGradient() const;
   /// The tank's pose at the current time, for the field output.
   TankPose pose() const;
   /// Changes whenever the wall particles' order on the ranks changes (repartition, restart).
@@ -89,6 +93,9 @@ private:
   void detectFreeSurface();
   PressureSolveReport solvePressure();
   void updateDummyGradient();
+  void updateSourceRate();
+  /// tau of the density term of eq. (8): mps.density_time_scale, or time.dt when that is 0.
+  double densityTimeScale() const;
   void correct();
   double enforceWalls();
   StepFigures reduceFigures(double wall_clamps) const;
@@ -115,6 +122,8 @@ private:
   StageTimers m_timers;
 
   std::vector<Vec3> m_start_position; ///< r^n of owned particles, for the displacement check
+  std::vector<Vec3> m_start_velocity; ///< u^n of owned particles, for the source of eq. (8)
+  std::vector<Vec3> m_source_rate;    ///< owned and ghost: the rate whose divergence eq. (8) removes
   std::vector<Vec3> m_predicted_velocity;
   std::vector<double> m_rhs;
   std::vector<Vec3> m_collision_change;
@@ -126,6 +135,7 @@ private:
   double m_dt = 0.0; ///< the next step's dt: time.dt, less where the Courant limit asks, cut to land on time.end
   /// Time and step where m_dt took its value: t = origin time + (step - origin step) dt, so a run
   /// at a fixed dt has t = step dt exactly.
+  double m_previous_dt = 0.0; ///< the dt of the last step taken (the step that left u^n)
   double m_dt_origin_time = 0.0;
   long m_dt_origin_step = 0;
   double m_imbalance = 1.0;

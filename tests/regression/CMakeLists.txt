@@ -10,6 +10,15 @@ add_test(NAME regression-np2-hydrostatic-coarse
                  --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/hydrostatic_coarse)
 set_tests_properties(regression-np2-hydrostatic-coarse PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 
+# The PPE source must not depend on the step length (issue 10): still water's first step against
+# rho g (d - z), and a last step cut to 0.9, 0.7 and 0.5 dt against the uncut run within 3 %.
+# At commit b452371 the first step read +83 % and the cut steps -16, -70 and -100 %.
+add_test(NAME regression-np2-dt-change
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} dtchange --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/dt_change)
+set_tests_properties(regression-np2-dt-change PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+
 add_test(NAME regression-np2-bad-input
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} errors --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>

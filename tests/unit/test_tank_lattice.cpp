@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -50,16 +51,35 @@ TEST_CASE("sides that are no whole multiple of l0 give their misfit and a note e
   CHECK(lattice.sideMisfit(1) == Approx(0.62 / 0.02325 - 26).margin(1e-9));
   CHECK(lattice.sideMisfit(2) == Approx(0.508 / 0.02325 - 21).margin(1e-9));
   CHECK(std::fabs(lattice.fluidShortfall(2)) < 1e-6);
-  // The last fluid layer along x sits 0.5 + misfit l0 from the wall plane at x = 0.9 m.
-  const std::set<long long> x = fluidCoordinates(c, 0);
-  REQUIRE(x.size() == 38);
-  CHECK((0.9 - *x.rbegin() * 1e-9) / 0.02325 == Approx(0.5 + lattice.sideMisfit(0)).epsilon(1e-6));
+  // Along x and y the misfit is shared: the first and the last fluid layer each sit
+  // 0.5 + misfit/2 l0 from their wall plane. Along z the fluid stands on the floor.
+  for (int d = 0; d < 2; ++d) {
+    const std::set<long long> v = fluidCoordinates(c, d);
+    REQUIRE(v.size() == (d == 0 ? 38u : 26u));
+    const double side = d == 0 ? 0.9 : 0.62;
+    CHECK(*v.begin() * 1e-9 / 0.02325 == Approx(0.5 + 0.5 * lattice.sideMisfit(d)).epsilon(1e-6));
+    CHECK((side - *v.rbegin() * 1e-9) / 0.02325 == Approx(0.5 + 0.5 * lattice.sideMisfit(d)).epsilon(1e-6));
+  }
+  CHECK(*fluidCoordinates(c, 2).begin() * 1e-9 == Approx(0.5 * 0.02325).epsilon(1e-6));
   const std::vector<std::string> notes = lattice.fitNotes();
   REQUIRE(notes.size() == 3);
   CHECK(notes[0].find("tank length 0.9 m is 38.71 l0") != std::string::npos);
-  CHECK(notes[0].find("1.71 l0 from the last interior point") != std::string::npos);
+  CHECK(notes[0].find("each wall layer along x is 1.35 l0 from the nearest interior point") != std::string::npos);
   CHECK(notes[0].find("l0 = 0.0230769 or 0.0236842 m fits") != std::string::npos);
   CHECK(notes[1].find("tank width 0.62 m") != std::string::npos);
+  CHECK(notes[2].find("beyond z = 0.508 m is 1.85 l0 from the last interior point") != std::string::npos);
+}
+
+TEST_CASE("the wall is deep enough for the widest support radius: 1 + floor(re) layers", "[lattice]") {
+  CaseConfig c = test::smallTank(0.01, 0.1);
+  CHECK(TankLattice(c).layers() == 5); // the paper's re_laplacian 4.01 l0
+  int deepest = 0;
+  TankLattice(c).forEachParticle([&](const Vec3 &p, ParticleKind, GlobalId) {
+    deepest = std::max(deepest, static_cast<int>(std::lround(-p.z / 0.01 - 0.5)));
+  });
+  CHECK(deepest == 4); // the floor's layers sit at z = -(k + 1/2) l0, k = 0 .. 4
+  c.mps.re_laplacian = 2.1;
+  CHECK(TankLattice(c).layers() == 3);
 }
 
 TEST_CASE("a depth that is no whole number of layers is filled short, and says how much", "[lattice]") {
