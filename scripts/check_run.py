@@ -129,6 +129,7 @@ def check_errors(args):
         ("negative size", short + ["-tank_length", "-1"], "tank.length must be positive"),
         ("fluid outside the tank", short + ["-fluid_depth", "0.7"], "exceeds tank.height"),
         ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
+        ("probe on no wall", short + ["-probes_P", "0.3,0.175,0.0575"], "from the nearest tank wall"),
         ("bad motion file", short + ["-motion_surge_amplitude", "0", "-motion_file", bad_motion],
          "bad_motion.csv:3: 'abc' is not a number"),
         ("motion file ends before the run", short + ["-motion_file", short_motion],

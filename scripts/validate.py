@@ -194,6 +194,29 @@ def bin_mean(t, y, t0, t1, width=BIN):
     return centres[filled], sums[filled] / counts[filled]
 
 
+def bin_max(t, y, t0, t1, width=BIN):
+    """Largest sample of each BIN-wide bin over [t0, t1]: the upper envelope of a min/max record."""
+    edges = np.arange(t0, t1 + 0.5 * width, width)
+    index = np.digitize(t, edges) - 1
+    ok = (index >= 0) & (index < len(edges) - 1)
+    out = np.full(len(edges) - 1, -np.inf)
+    np.maximum.at(out, index[ok], y[ok])
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    filled = np.isfinite(out)
+    return centres[filled], out[filled]
+
+
+def envelope_rms_difference(t, y, t_ref, y_ref, t0, t1):
+    """RMS of (run - reference) upper envelopes: the largest sample of each 5 ms bin of both, on the
+    common bins; the SPHERIC file is such a min/max envelope, so this compares like with like."""
+    a_t, a = bin_max(t, y, t0, t1)
+    b_t, b = bin_max(t_ref, y_ref, t0, t1)
+    common, ia, ib = np.intersect1d(np.round(a_t, 6), np.round(b_t, 6), return_indices=True)
+    if len(common) == 0:
+        return None
+    return float(np.sqrt(np.mean((a[ia] - b[ib]) ** 2)))
+
+
 def rms_difference(t, y, t_ref, y_ref, t0, t1):
     """RMS of (run - reference) over [t0, t1], both averaged into BIN-wide bins, on the common bins."""
     a_t, a = bin_mean(t, y, t0, t1)
@@ -292,7 +315,10 @@ def spheric(data, config, ref_dir):
                         "peak_Pa": float(p[m][k]), "time_error_s": float(t[m][k] - t_imp),
                         "peak_error_Pa": float(p[m][k] - p_imp), "peak_error_rel": float(p[m][k] / p_imp - 1)})
     t1 = min(t[-1], t_ref[-1])
-    metrics = {"Sensor1": {**peak_summary(t, p, SPHERIC_PERIOD),
+    upper = ref[:, 2] == 1  # even rows: the upper envelope (window maxima)
+    envelope = {"window_s": [0.5, t1], "what": "RMS of run minus measured upper envelopes (5 ms bin maxima)",
+                "rms_difference": envelope_rms_difference(t, p, t_ref[upper], p_ref[upper], 0.5, t1)}
+    metrics = {"Sensor1": {**peak_summary(t, p, SPHERIC_PERIOD), "upper_envelope": envelope,
                            "reference": {**reference_comparison(t, p, t_ref, p_ref, SPHERIC_PERIOD,
                                                                 peak_summary(t_ref, p_ref, SPHERIC_PERIOD)["peaks"],
                                                                 0.5, t1),

@@ -144,6 +144,19 @@ void readProbes(const OptionReader &in, CaseConfig &c) {
   }
 }
 
+/// A wall probe reads the wall particles behind the nearest tank face: it must lie on that face
+/// (within l0/2), or it would read the pressure of a wall it is not on.
+void requireWallProbes(const CaseConfig &c) {
+  if (c.probe_mode != ProbeMode::Wall) return;
+  for (const Probe &p : c.probes) {
+    double nearest = 1e300;
+    for (int d = 0; d < 3; ++d) nearest = std::min({nearest, p.position[d], c.tank_size[d] - p.position[d]});
+    require(nearest <= 0.5 * c.spacing, "probe '" + p.name + "' lies " + str(nearest) +
+                                            " m from the nearest tank wall: a wall probe (output.probe_mode wall) "
+                                            "must lie on a wall, within l0/2; or use output.probe_mode sphere");
+  }
+}
+
 /// "velocity, pressure" (YAML list flattened by PETSc) as names, each checked.
 std::vector<std::string> fieldList(const std::string &text) {
   static const char *known[] = {"velocity", "pressure", "number_density", "kind", "owner", "id"};
@@ -265,6 +278,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
   readProbes(in, c);
   readGauges(in, c);
   readOutputAndMps(in, c);
+  requireWallProbes(c);
   readParallel(in, c);
   return c;
 }

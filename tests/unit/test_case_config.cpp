@@ -60,6 +60,9 @@ TEST_CASE("a valid case is read with its defaults", "[config]") {
   REQUIRE(c.probes.size() == 1);
   CHECK(c.probes[0].name == "P");
   CHECK(c.output_dir == "out/test_case");
+  CHECK(c.probe_mode == ProbeMode::Wall);
+  CHECK(c.probe_footprint == 1.0);
+  CHECK(c.mps.density_time_scale == 0.0);
   CHECK(c.stepCount() == 1000);
 }
 
@@ -73,6 +76,12 @@ TEST_CASE("bad values are reported with the key that holds them", "[config]") {
   CHECK_THAT(errorOf(kValid + "-particles_spacing 0"), Catch::Contains("particles.spacing must be positive"));
   CHECK_THAT(errorOf(kValid + "-probes_P 0,0.175,0.9"), Catch::Contains("probe 'P' at z = 0.9 lies outside the tank"));
   CHECK_THAT(errorOf(kValid + "-probes_P 0,0.175"), Catch::Contains("expected a list of 3 numbers"));
+  CHECK_THAT(errorOf(kValid + "-probes_P 0.3,0.175,0.0575"),
+             Catch::Contains("probe 'P' lies 0.0575 m from the nearest tank wall"));
+  CHECK_THAT(errorOf(kValid + "-output_probe_mode cloud"), Catch::Contains("output.probe_mode must be"));
+  CHECK_THAT(errorOf(kValid + "-output_probe_footprint 0"), Catch::Contains("output.probe_footprint must be positive"));
+  CHECK_THAT(errorOf(kValid + "-mps_density_time_scale -1"), Catch::Contains("mps.density_time_scale must not be"));
+  CHECK(readFrom(kValid + "-probes_P 0.3,0.175,0.0575 -output_probe_mode sphere").probes.size() == 1);
   CHECK_THAT(errorOf(kValid + "-motion_surge_amplitude 0.02"), Catch::Contains("no omega"));
   CHECK_THAT(errorOf(kValid + "-mps_gradient sideways"), Catch::Contains("mps.gradient must be"));
 }
