@@ -13,3 +13,4 @@ set(MPS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI
 add_subdirectory(unit)
 add_subdirectory(mpi)
 add_subdirectory(regression)
+add_subdirectory(slurm)
