@@ -62,3 +62,10 @@ add_test(NAME regression-np2-spheric10-impact
                  --case ${PROJECT_SOURCE_DIR}/cases/roll_spheric10_coarse.yaml --out ${RUN_DIR}/spheric10_peak
                  --reference ${PROJECT_SOURCE_DIR}/tests/data/roll_spheric10_coarse_impact.json)
 set_tests_properties(regression-np2-spheric10-impact PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+
+# scripts/estimate.py counts particles as src/motion/tank_lattice.cpp lays them out: checked
+# against the executable's own counts (one step on 1 rank of five lattices).
+add_test(NAME regression-estimate-counts
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/check_estimate_counts.py
+                 --exe $<TARGET_FILE:mpslosh> --mpirun ${MPIEXEC_EXECUTABLE} --out ${RUN_DIR}/estimate_counts)
+set_tests_properties(regression-estimate-counts PROPERTIES LABELS regression PROCESSORS 1 TIMEOUT 600)
