@@ -30,8 +30,10 @@ MPSLOSH_PYTHON="${MPSLOSH_PYTHON:-/usr/bin/python3}"
 MPSLOSH_STOP_MARGIN="${MPSLOSH_STOP_MARGIN:-300}"
 
 if [ -n "${MPSLOSH_MODULES:-}" ]; then
+  set +u # module scripts read unset variables
   # shellcheck disable=SC2086
   module load $MPSLOSH_MODULES
+  set -u
 fi
 
 # "D-HH:MM:SS", "HH:MM:SS", "MM:SS" (squeue's %L and %l) to seconds; empty for UNLIMITED and the like

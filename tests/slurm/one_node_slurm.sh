@@ -6,7 +6,8 @@
 #   slurm_stop        stops exactly the daemons slurm_start started, by their PIDs.
 # The recipe is the one in shared/platform-notes.md: munged as user munge on a private socket,
 # the node line from `slurmd -C`, proctrack/linuxproc, task/none, select/cons_tres with CR_Core,
-# no accounting, MpiDefault=none (as on many sites).
+# no accounting, MpiDefault=none (as on many sites); daemons talk over 127.0.0.1 on free ports,
+# so neither name resolution nor another SLURM on the machine is in the way.
 
 SLURM_DAEMON_PIDS=()
 SLURM_FAILURE=""
@@ -58,7 +59,7 @@ slurm_start() {
   export SLURM_CONF="$dir/slurm.conf"
   cat >"$SLURM_CONF" <<CONF
 ClusterName=mpslosh-test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 SlurmUser=root
@@ -87,7 +88,7 @@ KillWait=10
 MinJobAge=300
 InactiveLimit=0
 SlurmdTimeout=60
-$node State=UNKNOWN
+$node NodeAddr=127.0.0.1 State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
   slurmctld -D -i -f "$SLURM_CONF" >"$dir/log/slurmctld.out" 2>&1 &

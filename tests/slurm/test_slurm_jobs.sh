@@ -2,12 +2,13 @@
 # The job scripts of slurm/ on a real SLURM: starts a one-node SLURM by hand
 # (tests/slurm/one_node_slurm.sh), submits the scripts unchanged (the site section set by
 # environment variables) and checks what they did:
-#   1. a small case (2 tasks, MPSLOSH_LAUNCHER=srun, i.e. srun --mpi=pmix): completes; it is also
-#      the uninterrupted run the chain is compared with;
+#   1. a small case (2 tasks, the default launcher mpirun), as the issue's new user submitted it:
+#      completes; it is also the uninterrupted run the chain is compared with;
 #   2. a three-task sweep array (1 task each, the default launcher mpirun) over 0.6, 1.0 and 1.4
 #      omega_1 through slurm/submit_sweep.sh, and its collecting job (afterok): response.csv has
 #      three rows, response.png exists;
-#   3. the restart chain (2 tasks, mpirun, MPSLOSH_RESUBMIT=1) of the same case with a one-minute
+#   3. the restart chain (2 tasks, MPSLOSH_LAUNCHER=srun, i.e. srun --mpi=pmix, so that SIGUSR1
+#      passes through srun as well as mpirun; MPSLOSH_RESUBMIT=1) of the same case with a one-minute
 #      limit and a stop margin that leaves each job a fifth of run 1's wall time: at least three
 #      jobs (two resumes), and a probe history equal, row for row, to run 1's.
 # The daemons it started are stopped by PID on every exit (trap). Exit 77 (ctest skip) only when
@@ -69,7 +70,7 @@ show_log() { # the job log, without the per-step progress lines
 }
 
 # 1. the small case
-small="$(MPSLOSH_LAUNCHER=srun sbatch --parsable --ntasks=2 --time=10 "$src/slurm/mpslosh.sbatch" "$case_file" \
+small="$(sbatch --parsable --ntasks=2 --time=10 "$src/slurm/mpslosh.sbatch" "$case_file" \
   "${run_opts[@]}" -output_dir "$work/small")"
 echo "submitted the small case: job $small"
 # 2. the sweep array and its collecting job
@@ -81,7 +82,7 @@ collect="$(sed -n 's/.*collecting job \([0-9]*\).*/\1/p' <<<"$sweep_out")"
 wait_for_jobs 240
 check "the small case ends COMPLETED, exit 0" "$([[ "$(job_state "$small")" == *"COMPLETED"*"ExitCode=0:0" ]]; echo $?)" "$(job_state "$small")"
 check "it is completed in summary.json" "$(grep -q '"completed": true' "$work/small/summary.json"; echo $?)" "no completed summary"
-check "srun --mpi=pmix started 2 ranks" "$(grep -q 'on 2 ranks' "mpslosh-$small.out"; echo $?)" "no 'on 2 ranks' line"
+check "mpirun started 2 ranks" "$(grep -q 'launcher mpirun' "mpslosh-$small.out" && grep -q 'on 2 ranks' "mpslosh-$small.out"; echo $?)" "no 'on 2 ranks' line"
 for task in 0 1 2; do
   check "sweep task $task ends COMPLETED" "$([[ "$(job_state "${array}_$task")" == *COMPLETED* ]]; echo $?)" "$(job_state "${array}_$task")"
 done
@@ -96,13 +97,18 @@ check "the sweep ran 0.6, 1.0, 1.4 omega_1" "$([ "$ratios" = "0.6 1 1.4 " ]; ech
 #    needs at least three jobs also when the machine's load changes between the two runs
 wall="$(sed -n 's/.*"wall_time_s": *\([0-9.]*\).*/\1/p' "$work/small/summary.json")"
 budget=$(/usr/bin/python3 -c "import math; print(max(3, math.ceil(${wall:-15} / 5)))")
-chain_first="$(MPSLOSH_RESUBMIT=1 MPSLOSH_STOP_MARGIN=$((60 - budget)) MPSLOSH_CHAIN_MAX=15 sbatch --parsable --ntasks=2 \
+chain_first="$(MPSLOSH_LAUNCHER=srun MPSLOSH_RESUBMIT=1 MPSLOSH_STOP_MARGIN=$((60 - budget)) MPSLOSH_CHAIN_MAX=15 sbatch --parsable --ntasks=2 \
   --time=1 "$src/slurm/mpslosh.sbatch" "$case_file" "${run_opts[@]}" -output_dir "$work/chain")"
 echo "submitted the chain: job $chain_first, time limit 1 min, stop margin $((60 - budget)) s (each job stops after ${budget} s; the small run took ${wall} s)"
 wait_for_jobs 300
 jobs_run="$(wc -l <"$work/chain/jobs.log" 2>/dev/null || echo 0)"
 echo "chain jobs.log:"
 sed 's/^/    /' "$work/chain/jobs.log" 2>/dev/null
+without_srun=""
+for id in $(sed -n 's/^job \([0-9]*\) chain.*/\1/p' "$work/chain/jobs.log" 2>/dev/null); do
+  grep -q 'srun --mpi=pmix' "mpslosh-$id.out" || without_srun+=" $id"
+done
+check "the chain's jobs ran through srun --mpi=pmix" "$([ -z "$without_srun" ]; echo $?)" "jobs without srun:$without_srun"
 check "the chain ran at least 3 jobs (2 resumes)" "$([ "$jobs_run" -ge 3 ]; echo $?)" "$jobs_run jobs"
 check "the chain's last job completed the case" "$(grep -q '"completed": true' "$work/chain/summary.json"; echo $?)" "not completed"
 stops="$(cat mpslosh-*.out | grep -c 'checkpoint (SIGUSR1)')"
