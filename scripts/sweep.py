@@ -13,8 +13,9 @@
       excitation periods, the mean of their peak pressures after the first period (the first is
       the impulsive start; all periods if only one), the largest peak, and "completed"; and
       SWEEP_DIR/response.png, the mean peak against omega / omega_1. With no complete period in a
-      task (a short test run) its largest pressure stands in and periods is 0. Exit status 1 if a
-      task has no output.
+      task (a short test run) its largest pressure stands in and periods is 0. SWEEP_DIR/peaks.csv
+      has the peak of every complete period of every task (task, omega, period, window start,
+      time and value of the peak). Exit status 1 if a task has no output.
 
 Debian's /usr/bin/python3 with numpy, matplotlib and PyYAML (scripts/install-deps.sh).
 """
@@ -76,13 +77,15 @@ def task_row(task_dir, option, value, probe):
     t, p = data["time"], data[name]
     omega = excitation_omega(config)
     omega_1 = omega_1_of(config)
-    peaks = [q["peak"] for q in period_peaks(t, p, 2 * math.pi / omega)]
+    period_list = period_peaks(t, p, 2 * math.pi / omega)
+    peaks = [q["peak"] for q in period_list]
     kept = peaks[1:] if len(peaks) > 1 else peaks
     mean_peak = float(np.mean(kept)) if kept else float(np.max(p))
     return {"value": value, "option": option, "omega_rad_s": omega, "omega_ratio": omega / omega_1,
             "probe": name, "periods": len(peaks), "peak_mean_pa": mean_peak,
             "peak_max_pa": float(max(peaks)) if peaks else float(np.max(p)),
-            "simulated_time_s": summary["simulated_time"], "completed": summary["completed"]}
+            "simulated_time_s": summary["simulated_time"], "completed": summary["completed"],
+            "period_peaks": period_list}
 
 
 def collect(args):
@@ -103,6 +106,13 @@ def collect(args):
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{r[k]:.6g}" if isinstance(r[k], float) else r[k]) for k in keys})
+    with open(os.path.join(args.sweep_dir, "peaks.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["task", "omega_rad_s", "omega_ratio", "period", "window_start_s", "peak_time_s", "peak_pa"])
+        for r in rows:
+            for k, q in enumerate(r["period_peaks"]):
+                w.writerow([r["task"], f"{r['omega_rad_s']:.6g}", f"{r['omega_ratio']:.6g}", k + 1,
+                            f"{q['window_s'][0]:.6g}", f"{q['time_s']:.6g}", f"{q['peak']:.6g}"])
     for r in rows:
         print(f"task {r['task']}: omega = {r['omega_rad_s']:.4g} rad/s ({r['omega_ratio']:.3f} omega_1), "
               f"{r['periods']} periods, mean peak {r['peak_mean_pa']:.1f} Pa, max {r['peak_max_pa']:.1f} Pa, "
@@ -122,7 +132,7 @@ def collect(args):
         ax.legend()
         fig.tight_layout()
         fig.savefig(os.path.join(args.sweep_dir, "response.png"), dpi=120)
-    print(f"sweep.py: {len(rows)} of {len(tasks)} tasks in {out_csv}" + (", response.png" if rows else ""))
+    print(f"sweep.py: {len(rows)} of {len(tasks)} tasks in {out_csv}, peaks.csv" + (", response.png" if rows else ""))
     for d in missing:
         print(f"sweep.py: no output in {d}")
     return 1 if missing or not rows else 0

@@ -80,6 +80,8 @@ mpslosh_launch() {
     fi
     deadline=(timeout --preserve-status --signal=USR1 "${budget}s")
     echo "mpslosh job: ${left} s left in the time limit; mpslosh gets SIGUSR1 after ${budget} s (margin ${MPSLOSH_STOP_MARGIN} s)"
+  else
+    echo "mpslosh job: time limit unknown or unlimited (squeue -j ${SLURM_JOB_ID:-?} -o %L): no SIGUSR1 before it; mpslosh still checkpoints on SLURM's SIGTERM at the limit if KillWait leaves it time"
   fi
   echo "mpslosh job: + ${launcher[*]} $MPSLOSH_EXE $*"
   "${deadline[@]}" "${launcher[@]}" "$MPSLOSH_EXE" "$@" &

@@ -6,7 +6,7 @@
 #      completes; it is also the uninterrupted run the chain is compared with;
 #   2. a three-task sweep array (1 task each, the default launcher mpirun) over 0.6, 1.0 and 1.4
 #      omega_1 through slurm/submit_sweep.sh, and its collecting job (afterok): response.csv has
-#      three rows, response.png exists;
+#      three rows, response.png and peaks.csv exist;
 #   3. the restart chain (2 tasks, MPSLOSH_LAUNCHER=srun, i.e. srun --mpi=pmix, so that SIGUSR1
 #      passes through srun as well as mpirun; MPSLOSH_RESUBMIT=1) of the same case with a one-minute
 #      limit and a stop margin that leaves each job a fifth of run 1's wall time: at least three
@@ -90,6 +90,7 @@ check "the collecting job ends COMPLETED" "$([[ "$(job_state "$collect")" == *"C
 rows="$(tail -n +2 "$work/sweep/response.csv" 2>/dev/null | wc -l)"
 check "response.csv has 3 rows" "$([ "$rows" -eq 3 ]; echo $?)" "$rows rows"
 check "response.png written" "$([ -s "$work/sweep/response.png" ]; echo $?)" "missing"
+check "peaks.csv written" "$(head -n 1 "$work/sweep/peaks.csv" 2>/dev/null | grep -q '^task,omega_rad_s'; echo $?)" "missing"
 ratios="$(cut -d, -f5 "$work/sweep/response.csv" 2>/dev/null | tail -n +2 | tr '\n' ' ')"
 check "the sweep ran 0.6, 1.0, 1.4 omega_1" "$([ "$ratios" = "0.6 1 1.4 " ]; echo $?)" "ratios: $ratios"
 
