@@ -10,8 +10,8 @@
   sweep.py collect SWEEP_DIR [--probe P]
       reads every SWEEP_DIR/task_NNN (probes.csv, summary.json, case_resolved.yaml) and writes
       SWEEP_DIR/response.csv: per task the swept value, omega / omega_1, the number of complete
-      excitation periods, the mean of their peak pressures after the first period (the first is
-      the impulsive start; all periods if only one), the largest peak, and "completed"; and
+      excitation periods, the mean and the largest of their peak pressures after the first period
+      (the first holds the impulsive start; all periods if only one), and "completed"; and
       SWEEP_DIR/response.png, the mean peak against omega / omega_1. With no complete period in a
       task (a short test run) its largest pressure stands in and periods is 0. SWEEP_DIR/peaks.csv
       has the peak of every complete period of every task (task, omega, period, window start,
@@ -83,7 +83,7 @@ def task_row(task_dir, option, value, probe):
     mean_peak = float(np.mean(kept)) if kept else float(np.max(p))
     return {"value": value, "option": option, "omega_rad_s": omega, "omega_ratio": omega / omega_1,
             "probe": name, "periods": len(peaks), "peak_mean_pa": mean_peak,
-            "peak_max_pa": float(max(peaks)) if peaks else float(np.max(p)),
+            "peak_max_pa": float(max(kept)) if kept else float(np.max(p)),
             "simulated_time_s": summary["simulated_time"], "completed": summary["completed"],
             "period_peaks": period_list}
 
