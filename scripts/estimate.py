@@ -49,12 +49,12 @@ def wall_layers(re_gradient, re_laplacian):
     """Particle layers of the wall (first layer plus dummies): TankLattice::layersFor.
     The one place to change when src/motion/tank_lattice.cpp changes (tests/python/check_estimate_counts.py
     compares these counts with the executable's)."""
-    return 1 + math.floor(re_gradient)
+    return 1 + math.floor(max(re_gradient, re_laplacian))
 
 
 # Axes along which the interior lattice is centred in the tank (the side misfit shared between the
-# two walls); () = the lattice starts at each near wall (TankLattice::coordinate).
-CENTRED_AXES = ()
+# two walls, TankLattice::coordinate); along z the fluid stands on the floor.
+CENTRED_AXES = (0, 1)
 
 DEFAULTS = {
     "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
