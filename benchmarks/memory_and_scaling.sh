@@ -10,7 +10,7 @@ work="$(mktemp -d)"
 end=$(/usr/bin/python3 -c "print($steps * 1e-3)")
 for ranks in 1 2; do
   mpirun -np "$ranks" "$root/build/mpslosh" "$root/cases/hydrostatic.yaml" -particles_spacing 0.0069 \
-    -time_end "$end" -output_dir "$work/np$ranks" > "$work/np$ranks.log" 2>&1
+    -time_end "$end" -output_dir "$work/np$ranks" -force > "$work/np$ranks.log" 2>&1
 done
 /usr/bin/python3 - "$work" <<'PY'
 import json, sys

@@ -11,9 +11,9 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work="${WORK:-$(mktemp -d)}"
 end=$(/usr/bin/python3 -c "print($steps * 1e-3)")
 common=("$root/cases/hydrostatic.yaml" -particles_spacing 0.0069 -time_end "$end")
-mpirun -np "$ranks" "$root/build/mpslosh" "${common[@]}" -output_every 1e-3 -output_dir "$work/with_output" \
+mpirun -np "$ranks" "$root/build/mpslosh" "${common[@]}" -output_every 1e-3 -output_dir "$work/with_output" -force \
   > "$work/with_output.log" 2>&1
-mpirun -np "$ranks" "$root/build/mpslosh" "${common[@]}" -output_every 0 -output_dir "$work/without_output" \
+mpirun -np "$ranks" "$root/build/mpslosh" "${common[@]}" -output_every 0 -output_dir "$work/without_output" -force \
   > "$work/without_output.log" 2>&1
 /usr/bin/python3 - "$work" <<'PY'
 import glob, json, os, sys

@@ -23,7 +23,7 @@ for r in $(seq "$repeat"); do
     out="$work/$name-$r"
     # shellcheck disable=SC2086
     mpirun -np 2 "$root/build/mpslosh" "$root/cases/hydrostatic.yaml" -particles_spacing "$spacing" -time_end "$end" \
-      -output_dir "$out" -log_view ${variants[$name]} > "$out.log" 2>&1
+      -output_dir "$out" -force -log_view ${variants[$name]} > "$out.log" 2>&1
     stage=$(awk '/^ *[0-9]+: *Pressure:/ {print $3}' "$out.log")
     iters=$(/usr/bin/python3 -c "import json;print(json.load(open('$out/summary.json'))['ksp_iterations_mean'])")
     echo "$name $r $stage $iters" >> "$work/results.txt"

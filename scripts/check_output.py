@@ -39,7 +39,8 @@ NUMBER_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", 
 
 
 def command(args, ranks, extra):
-    return [args.mpirun, "-np", str(ranks), args.exe, args.case] + extra
+    """A run from t = 0 may replace an earlier one in its folder (-force); a -restart needs none."""
+    return [args.mpirun, "-np", str(ranks), args.exe, args.case] + extra + ([] if "-restart" in extra else ["-force"])
 
 
 def run(args, extra, ranks=None, timeout=900):
@@ -169,24 +170,29 @@ def check_restart(args):
     checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
     summary = json.load(open(os.path.join(split, "summary.json")))
     checks.append(("the summary counts all steps", summary["steps"] == round(T / summary["dt"]), str(summary["steps"])))
-    checks.append(older_checkpoint_refused(args, half_checkpoint))
+    checks += older_checkpoint_refused(args, half_checkpoint)
     return checks
 
 
 def older_checkpoint_refused(args, checkpoint):
-    """A checkpoint of a version without the time-step state (spacing_dt = [l0, dt]) is one clear error."""
-    old = os.path.join(args.out, "older", "checkpoint_old.h5")
-    os.makedirs(os.path.dirname(old), exist_ok=True)
-    with open(checkpoint, "rb") as src, open(old, "wb") as dst:
-        dst.write(src.read())
-    with h5py.File(old, "r+") as f:
-        spacing_dt = f["/run/spacing_dt"][:2]
-        del f["/run/spacing_dt"]
-        f["/run/spacing_dt"] = spacing_dt
-    r = run(args, ["-output_dir", os.path.join(args.out, "older"), "-time_end", str(args.time_end), "-restart", old])
-    said = [line for line in r.stderr.splitlines() if line.startswith("mpslosh: error:")]
-    ok = r.returncode == 1 and len(said) == 1 and "older mpslosh" in said[0]
-    return ("a checkpoint of an older version: exit 1, one line naming it", ok, f"exit {r.returncode}: {said}")
+    """A checkpoint of an older format (no /run/format_version, as before named fields) and one of
+    another format version are each refused with one line naming the file and the versions."""
+    checks = []
+    for name, edit, expected in (
+            ("an older version", lambda f: f.__delitem__("/run/format_version"), "older mpslosh (format version 1"),
+            ("a newer version", lambda f: f["/run/format_version"].__setitem__(0, 99), "format version 99; this")):
+        copy = os.path.join(args.out, "older", f"checkpoint_{name.split()[1]}.h5")
+        os.makedirs(os.path.dirname(copy), exist_ok=True)
+        with open(checkpoint, "rb") as src, open(copy, "wb") as dst:
+            dst.write(src.read())
+        with h5py.File(copy, "r+") as f:
+            edit(f)
+        r = run(args, ["-output_dir", os.path.join(args.out, "older"), "-time_end", str(args.time_end),
+                       "-restart", copy])
+        said = [line for line in r.stderr.splitlines() if line.startswith("mpslosh: error:")]
+        ok = r.returncode == 1 and len(said) == 1 and expected in said[0] and copy in said[0]
+        checks.append((f"a checkpoint of {name}: exit 1, one line naming it", ok, f"exit {r.returncode}: {said}"))
+    return checks
 
 
 def check_signal(args):

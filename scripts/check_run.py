@@ -33,8 +33,9 @@ ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
            OMPI_MCA_rmaps_base_oversubscribe="1")
 
 
-def run(args, extra, timeout):
-    cmd = [args.mpirun, "-np", str(args.ranks), args.exe] + extra
+def run(args, extra, timeout, force=True):
+    """A run from t = 0 replaces an earlier one in its folder (-force) unless force is False."""
+    cmd = [args.mpirun, "-np", str(args.ranks), args.exe] + extra + (["-force"] if force and "-restart" not in extra else [])
     print("+ " + " ".join(cmd), flush=True)
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
 

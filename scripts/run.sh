@@ -5,8 +5,9 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" >/dev/null
-case_file="${1:-$root/cases/sway_kanglee_coarse.yaml}"
-[ $# -gt 0 ] && shift
+# the demo (no case given) reruns into its own folder; a given case is refused in a folder that
+# holds a finished run unless -force is among the options
+if [ $# -gt 0 ]; then case_file="$1"; shift; else case_file="$root/cases/sway_kanglee_coarse.yaml"; set -- -force; fi
 ranks="${MPSLOSH_NP:-2}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 oversubscribe=()

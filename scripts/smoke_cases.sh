@@ -19,7 +19,7 @@ for case_file in "$root"/cases/*.yaml; do
   name="$(basename "$case_file" .yaml)"
   start_ms=$(($(date +%s%N) / 1000000))
   "$root/scripts/run.sh" "$case_file" -time_end "$time_end" -output_every 0 \
-      -output_dir "$out/$name" > "$out/$name.log" 2>&1
+      -output_dir "$out/$name" -force > "$out/$name.log" 2>&1
   status=$?
   elapsed_ms=$(($(date +%s%N) / 1000000 - start_ms))
   summary="$out/$name/summary.json"

@@ -195,6 +195,7 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   c.checkpoint_every = in.real("output.checkpoint_every", 0.0);
   c.checkpoint_keep = in.integer("output.checkpoint_keep", 2);
   c.restart = in.string("restart", "");
+  c.force = in.has("force");
   require(c.checkpoint_every >= 0, "output.checkpoint_every must not be negative, got " + str(c.checkpoint_every));
   require(c.checkpoint_keep >= 1, "output.checkpoint_keep must be at least 1");
   c.probe_radius = in.real("output.probe_radius", 2.1);

@@ -93,6 +93,7 @@ struct CaseConfig {
   double checkpoint_every = 0.0;          ///< s; 0: only at the end and on SIGTERM/SIGUSR1
   int checkpoint_keep = 2;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
   std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
+  bool force = false;                     ///< -force (command line only): a run from t = 0 may replace a finished one
   double probe_every = 0.0;
   ProbeMode probe_mode = ProbeMode::Wall;
   double probe_footprint = 1.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)

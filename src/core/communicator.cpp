@@ -21,6 +21,7 @@ double Communicator::min(double v) const { return reduce(m_comm, v, MPI_DOUBLE, 
 std::int64_t Communicator::sum(std::int64_t v) const { return reduce(m_comm, v, MPI_INT64_T, MPI_SUM); }
 std::int64_t Communicator::max(std::int64_t v) const { return reduce(m_comm, v, MPI_INT64_T, MPI_MAX); }
 std::int64_t Communicator::min(std::int64_t v) const { return reduce(m_comm, v, MPI_INT64_T, MPI_MIN); }
+std::uint64_t Communicator::sum(std::uint64_t v) const { return reduce(m_comm, v, MPI_UINT64_T, MPI_SUM); }
 
 std::vector<double> Communicator::sum(const std::vector<double> &v) const {
   std::vector<double> out(v.size(), 0.0);

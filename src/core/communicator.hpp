@@ -23,6 +23,8 @@ public:
   std::int64_t sum(std::int64_t v) const;
   std::int64_t max(std::int64_t v) const;
   std::int64_t min(std::int64_t v) const;
+  /// Sum modulo 2^64 (checksums).
+  std::uint64_t sum(std::uint64_t v) const;
   /// Element-wise sum of a vector over all ranks, result on every rank.
   std::vector<double> sum(const std::vector<double> &v) const;
   /// Element-wise maximum of a vector over all ranks, result on every rank.

@@ -15,4 +15,13 @@ void abortAll(const std::string &message) {
   std::abort();
 }
 
+void abortTogether(const std::string &message, bool is_root) {
+  if (is_root) {
+    std::fprintf(stderr, "mpslosh: error: %s\n", message.c_str());
+    std::fflush(stderr);
+  }
+  MPI_Abort(MPI_COMM_WORLD, 1);
+  std::abort();
+}
+
 } // namespace mps

@@ -35,4 +35,9 @@ public:
 /// Rank-local fatal error: print `message` prefixed with the rank and abort all ranks.
 [[noreturn]] void abortAll(const std::string &message);
 
+/// A failure every rank saw that leaves them unable to go on together (an HDF5 file whose
+/// collective close would hang after a failed write): rank 0 prints the one line
+/// "mpslosh: error: message", every rank aborts (mpirun's exit status 1).
+[[noreturn]] void abortTogether(const std::string &message, bool is_root);
+
 } // namespace mps

@@ -89,6 +89,24 @@ std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
   return notes;
 }
 
+LatticeCounts TankLattice::count() const {
+  std::int64_t interior = 1, first_shell = 1, all = 1, fluid = 1;
+  const double eps = 1e-9 * m_spacing, h = 0.5 * m_spacing;
+  for (int d = 0; d < 3; ++d) {
+    const std::int64_t n = m_interior[d];
+    interior *= n;
+    first_shell *= n + 2;
+    all *= n + 2 * m_layers;
+    std::int64_t inside = 0; // the same test as forEachParticle's, along one axis
+    for (int i = 0; i < n; ++i) {
+      const double p = coordinate(d, i + m_layers);
+      inside += p - h >= m_fluid_lo[d] - eps && p + h <= m_fluid_hi[d] + eps ? 1 : 0;
+    }
+    fluid *= inside;
+  }
+  return {fluid, first_shell - interior, all - first_shell};
+}
+
 void TankLattice::forEachParticle(const Visitor &visit) const {
   std::array<int, 3> total{};
   for (int d = 0; d < 3; ++d) total[d] = m_interior[d] + 2 * m_layers;

@@ -20,11 +20,18 @@
 #include "particles/particle_set.hpp"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace mps {
+
+/// Particles of a lattice by kind, counted without making them.
+struct LatticeCounts {
+  std::int64_t fluid = 0, wall = 0, dummy = 0;
+  std::int64_t total() const { return fluid + wall + dummy; }
+};
 
 class TankLattice {
 public:
@@ -37,6 +44,9 @@ public:
   using Visitor = std::function<void(const Vec3 &position, ParticleKind kind, GlobalId id)>;
   /// Calls visit for every fluid, wall and dummy particle of the case, in global-id order.
   void forEachParticle(const Visitor &visit) const;
+  /// How many particles of each kind forEachParticle visits, from the lattice's extents alone
+  /// (cheap at any size: the memory a case needs is judged from it before anything is made).
+  LatticeCounts count() const;
 
   /// Wall layers (1 pressure layer plus dummies) needed so that a first-layer wall particle
   /// has a full neighbourhood within support radius re (in l0): 1 + floor(re).

@@ -4,23 +4,42 @@
 //
 //   /particles/{position, velocity, pressure, kind, id}  every owned particle, rank by rank
 //   /particles/rank_counts      owned particles per rank when written
+//   /particles/checksum         sum over the rows of those five datasets of a 64-bit hash of
+//                               the row's bytes and its global row index (any rank count
+//                               recomputes it from its share); a mismatch on read is refused
 //   /decomposition/cell_owner   the cells' owner map (reused when the rank count is the same)
-//   /run/{time, step, partitions, last_partition_step, totals, spacing_dt, previous_dt}
+//   /run/format_version         kCheckpointFormat; a file without it or with another is refused
+//   /run/{time, step, partitions, last_partition_step, spacing, dt, step_dt, dt_origin_time,
+//         dt_origin_step, previous_dt}   one named scalar each
+//   /run/totals/<name>          the run loop's running totals, one named scalar each
 //
 // Read back on the same number of ranks, every rank gets exactly the particles it had, in the
 // same order, and the same owner map: the continued run is bitwise the run that did not stop.
 // On another number of ranks each rank reads an even share and the caller partitions anew
 // and migrates (MigrationPlan::Reach::AnyRank).
 //
-// A checkpoint is written under a temporary name and renamed when complete, so a crash while
-// writing leaves the previous checkpoint as the latest one.
+// A checkpoint is written under a temporary name and renamed when complete (every write and
+// the close checked on all ranks), so a crash or a full disk while writing leaves the previous
+// checkpoint as the latest one; a failed write removes its partial file.
 #include "core/communicator.hpp"
 #include "particles/particle_set.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace mps {
+
+/// The checkpoint layout this mpslosh writes and reads (1: the positional /run/spacing_dt of
+/// before, which carried no version).
+constexpr std::int64_t kCheckpointFormat = 2;
+
+/// A named number of the run loop that a checkpoint carries without knowing what it means.
+struct NamedValue {
+  std::string name;
+  double value = 0.0;
+  bool operator==(const NamedValue &o) const { return name == o.name && value == o.value; }
+};
 
 struct CheckpointState {
   double time = 0.0;
@@ -28,7 +47,7 @@ struct CheckpointState {
   int partitions = 0;
   long last_partition_step = 0;
   std::vector<int> cell_owner;  ///< empty when the rank count differs from the writer's
-  std::vector<double> totals;   ///< the run loop's running totals, opaque here
+  std::vector<NamedValue> totals; ///< the run loop's running totals, opaque here
   double spacing = 0.0, dt = 0.0; ///< of the case that wrote it: a restart must use the same
   double step_dt = 0.0;           ///< the time step the next step takes (Courant limit)
   double dt_origin_time = 0.0;    ///< where step_dt took its value (time = origin + steps dt)
@@ -42,6 +61,8 @@ std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &pa
                             const Communicator &comm);
 
 /// Reads a checkpoint into `particles` (owned only, replaced) and returns its state (collective).
+/// Throws ConfigError (one line naming the file) for a file that is no readable checkpoint, of
+/// another format version, or whose particle data do not match its checksum.
 CheckpointState readCheckpoint(const std::string &path, ParticleSet &particles, const Communicator &comm);
 
 /// The checkpoint a -restart argument names: a file as it is; a folder: the newest checkpoint in

@@ -73,6 +73,10 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
   record.walls_file = m_walls_file;
   record.wall_count = m_wall_count;
   Hdf5File file(m_dir + "/" + record.step_file, Hdf5File::Mode::Create, m_comm);
+  // an upper bound: every field, 64 KiB of HDF5 metadata
+  const std::uint64_t rows = static_cast<std::uint64_t>(m_fluid_count) * (3 * 8 + 3 * 8 + 8 + 8 + 1 + 4 + 8) +
+                             static_cast<std::uint64_t>(m_wall_count) * (8 + 1);
+  file.reserve(rows + rows / 64 + 65536);
   double local_bytes = 0.0; // this rank's rows; summed over the ranks below
   writeFluid(file, particles, local_bytes);
   writeWallState(file, particles, local_bytes);
@@ -84,6 +88,7 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
   file.writeSmall("/tank/center", {pose.center.x, pose.center.y, pose.center.z});
   file.writeSmall("/tank/euler_angles", {pose.euler_angles.x, pose.euler_angles.y, pose.euler_angles.z});
   file.writeSmall("/tank/time", std::vector<double>{pose.time});
+  file.close();
   record.fluid_count = m_fluid_count;
   return record;
 }
@@ -142,7 +147,12 @@ void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, d
 void FieldWriter::writeWalls(const ParticleSet &particles, long step) {
   const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
   m_walls_file = outputFileName("walls", step);
+  m_wall_count = m_comm.sum(static_cast<std::int64_t>(wall.size()));
+  m_fluid_count = m_comm.sum(static_cast<std::int64_t>(particles.countOwned(ParticleKind::Fluid)));
   Hdf5File file(m_dir + "/" + m_walls_file, Hdf5File::Mode::Create, m_comm);
+  const std::uint64_t rows = static_cast<std::uint64_t>(m_wall_count) * (3 * 8 + 8 + 8) +
+                             static_cast<std::uint64_t>(m_fluid_count) * 8;
+  file.reserve(rows + rows / 64 + 65536);
   file.createGroup("/wall");
   const std::vector<double> position = flatten(pick<Vec3>(wall, [&](std::size_t i) { return particles.position()[i]; }));
   file.writeRows("/wall/position", position.data(), wall.size(), 3);
@@ -154,8 +164,7 @@ void FieldWriter::writeWalls(const ParticleSet &particles, long step) {
   const std::vector<std::int64_t> fluid_rows = connectivityRows(m_comm, fluid);
   file.createGroup("/fluid");
   file.writeRows("/fluid/connectivity", fluid_rows.data(), fluid);
-  m_wall_count = m_comm.sum(static_cast<std::int64_t>(wall.size()));
-  m_fluid_count = m_comm.sum(static_cast<std::int64_t>(fluid));
+  file.close();
 }
 
 } // namespace mps

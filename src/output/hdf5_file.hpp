@@ -5,8 +5,18 @@
 // exclusive scan of the ranks' row counts, so no data passes through rank 0.
 //
 // Every call is collective: all ranks call it in the same order with the same names. Any
-// HDF5 failure throws mps::Error naming the file and the object (on every rank, because
-// HDF5's MPI-IO calls fail together).
+// HDF5 failure throws mps::Error naming the file and the object on every rank.
+//
+// A full disk: a writer first reserve()s the bytes the file will take (fallocate: the file
+// system either gives them or refuses at once), so a full disk is an mps::Error before any
+// data is written, and the partial file is removed. A write that fails all the same (the
+// reservation too small, a file system that cannot reserve) is seen on every rank (each
+// write's status is reduced), but HDF5 cannot close such a file collectively (its ranks'
+// metadata caches disagree and the close hangs): the file is removed and every rank aborts
+// after one line "mpslosh: error: ..." (abortTogether).
+//
+// close() flushes and closes the file and throws if that fails (a file whose last metadata
+// never reached the disk is not complete); the destructor closes quietly (after an error).
 #include "core/communicator.hpp"
 
 #include <hdf5.h>
@@ -27,6 +37,11 @@ public:
   Hdf5File &operator=(const Hdf5File &) = delete;
 
   const std::string &path() const { return m_path; }
+  /// Flushes and closes the file (collective); throws mps::Error if anything fails to reach it.
+  void close();
+  /// Reserves `bytes` for the file on its file system (collective, right after Create); throws
+  /// mps::Error, closing and removing the file, if the file system has not that much room.
+  void reserve(std::uint64_t bytes);
 
   /// Creates a group (and its parents) if missing.
   void createGroup(const std::string &name);
@@ -44,6 +59,8 @@ public:
   /// Rows of a row dataset (0 if it is missing).
   std::int64_t rowCount(const std::string &name) const;
   bool exists(const std::string &name) const;
+  /// Names of the members of a group, in name order (empty if the group is missing).
+  std::vector<std::string> members(const std::string &group) const;
 
   /// A small dataset written by rank 0 (same values expected on every rank).
   void writeSmall(const std::string &name, const std::vector<double> &values);
@@ -59,6 +76,8 @@ private:
   void writeSmallRaw(const std::string &name, hid_t type, const void *data, std::size_t count);
   void readSmallRaw(const std::string &name, hid_t type, void *out, std::size_t &count, bool sizing) const;
   [[noreturn]] void fail(const std::string &what) const;
+  /// Throws on every rank if `status` is negative on any (after a collective write).
+  void checkWrite(herr_t status, const std::string &what) const;
 
   std::string m_path;
   Communicator m_comm;

@@ -91,7 +91,12 @@ void XdmfWriter::writeDescriptor() const {
         << "<Grid Name=\"mpslosh\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const Entry &e : m_records) out << grids(e);
     out << "</Grid>\n</Domain>\n</Xdmf>\n";
-    if (!out) throw Error("cannot write " + temporary);
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(temporary.c_str());
+      throw Error("cannot write " + temporary);
+    }
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) throw Error("cannot rename " + temporary + " to " + path);
 }
@@ -106,6 +111,8 @@ void XdmfWriter::writeIndex() const {
         << r.wall_count << "," << e.pose.translation.x << "," << e.pose.translation.y << "," << e.pose.translation.z
         << "," << e.pose.euler_angles.x << "," << e.pose.euler_angles.y << "," << e.pose.euler_angles.z << "\n";
   }
+  out.flush();
+  if (!out) throw Error("cannot write " + m_dir + "/fields_index.csv");
 }
 
 void XdmfWriter::add(const FieldOutputRecord &record, const TankPose &pose) {

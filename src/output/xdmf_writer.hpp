@@ -5,7 +5,7 @@
 // relative to the .xmf) and "tank" (the tank box as one hexahedron). The tank pose of each
 // output is in the step file (/tank/...) and in an Information element of its grid.
 //
-// Rank 0 only. After every output the whole descriptor is written to a temporary file and
+// Rank 0 only (a failure throws on rank 0 only: the caller makes it collective). After every output the whole descriptor is written to a temporary file and
 // renamed over fields.xmf, so a reader always sees a complete file that ends at the last
 // complete output, also when the run is cut off. OUTPUT_DIR/fields_index.csv lists the same
 // outputs, one line each, so that a restarted run picks the list up (restore()).

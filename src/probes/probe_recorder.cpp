@@ -45,6 +45,8 @@ ProbeRecorder::~ProbeRecorder() {
   if (m_file) std::fclose(m_file);
 }
 
+bool ProbeRecorder::intact() const { return !m_file || !std::ferror(m_file); }
+
 void ProbeRecorder::record(double time, const std::vector<double> &pressures, const std::vector<double> &elevations) {
   if (!m_file) return;
   std::fprintf(m_file, "%.6f", time);

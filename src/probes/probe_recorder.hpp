@@ -24,6 +24,9 @@ public:
 
   /// One row: the probe pressures (Pa), then the gauge elevations (m).
   void record(double time, const std::vector<double> &pressures, const std::vector<double> &elevations);
+  /// False once a row failed to reach the file (a full disk; rank 0's knowledge only: the caller
+  /// reduces it at checkpoints and at the end, so a failure costs no reduction per sample).
+  bool intact() const;
 
 private:
   /// Rewrites the file with its header and the rows up to resume_time; false if it is missing.

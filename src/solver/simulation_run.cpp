@@ -7,13 +7,16 @@
 #include "output/xdmf_writer.hpp"
 #include "probes/probe_recorder.hpp"
 #include "probes/wave_gauges.hpp"
+#include "solver/memory_estimate.hpp"
 #include "solver/time_stepper.hpp"
 
 #include <mpi.h>
 
 #include <sys/resource.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -43,24 +46,76 @@ int removeEarlierRun(const std::string &dir) {
   return removed;
 }
 
-void createOutputFolder(const CaseConfig &config, const Communicator &comm) {
-  std::string problem;
-  if (comm.isRoot()) {
-    std::error_code ec;
-    if (config.restart.empty()) {
-      const int removed = removeEarlierRun(config.output_dir);
-      if (removed > 0)
-        std::printf("mpslosh: removed %d field and checkpoint files of an earlier run in %s\n", removed,
-                    config.output_dir.c_str());
-    }
-    std::filesystem::create_directories(config.output_dir, ec);
-    if (ec) problem = ec.message();
-    std::ofstream resolved(config.output_dir + "/case_resolved.yaml");
-    if (problem.empty() && !resolved) problem = "cannot write case_resolved.yaml";
-    resolved << toYaml(config);
+/// What summary.json of an earlier run in the folder says stands in the way of a run from
+/// t = 0 into it (empty: nothing, or no summary.json).
+std::string earlierRunProblem(const std::string &dir) {
+  std::ifstream in(dir + "/summary.json");
+  if (!in) return "";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  std::string at;
+  const std::size_t t = s.find("\"simulated_time\":");
+  if (t != std::string::npos) at = " at t = " + std::to_string(std::strtod(s.c_str() + t + 17, nullptr)) + " s";
+  if (s.find("\"completed\": false") != std::string::npos)
+    return "output folder '" + dir + "' holds a run stopped" + at + " (summary.json); continue it with -restart " +
+           dir + ", or give -force to start afresh";
+  return "output folder '" + dir + "' holds a finished run" + at + " (summary.json); give -force to replace it, " +
+         "or another -output_dir";
+}
+
+/// Runs `work`, which only rank 0 does (its files), and rethrows an mps::Error it throws on
+/// every rank, so that a failure there stops all ranks together.
+template <class Work> void rootCollective(const Communicator &comm, Work work) {
+  std::string failed;
+  try {
+    work();
+  } catch (const Error &e) {
+    failed = e.what();
   }
-  if (comm.any(!problem.empty())) throw ConfigError("cannot create output folder '" + config.output_dir + "'" +
-                                                    (problem.empty() ? "" : ": " + problem));
+  if (comm.any(!failed.empty())) throw Error(failed);
+}
+
+/// Writes `text` to `path` through a temporary file renamed over it; "" or what failed.
+std::string writeWhole(const std::string &path, const std::string &text) {
+  const std::string temporary = path + ".tmp";
+  std::FILE *file = std::fopen(temporary.c_str(), "w");
+  if (!file) return "cannot write " + path + ": " + std::strerror(errno);
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size() && std::fflush(file) == 0;
+  const int error = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !closed) {
+    std::remove(temporary.c_str());
+    return "cannot write " + path + ": " + std::strerror(written ? errno : error);
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) return "cannot rename " + temporary + ": " + std::strerror(errno);
+  return "";
+}
+
+/// Checks and prepares the output folder before anything is computed: a run from t = 0 is
+/// refused in a folder that holds an earlier run (summary.json) unless -force is given; the
+/// folder must be creatable and writable (case_resolved.yaml is written into it); only then is
+/// an earlier run's field and checkpoint files removed (t = 0 only). A -restart continues in
+/// any folder, its own included.
+void prepareOutputFolder(const CaseConfig &config, const Communicator &comm) {
+  std::string problem;
+  const std::string &dir = config.output_dir;
+  if (comm.isRoot()) {
+    if (config.restart.empty() && !config.force) problem = earlierRunProblem(dir);
+    std::error_code ec;
+    if (problem.empty()) std::filesystem::create_directories(dir, ec);
+    if (ec) problem = "cannot create output folder '" + dir + "': " + ec.message();
+    if (problem.empty()) {
+      const std::string failed = writeWhole(dir + "/case_resolved.yaml", toYaml(config));
+      if (!failed.empty()) problem = "output folder '" + dir + "' is not writable: " + failed;
+    }
+    if (problem.empty() && config.restart.empty()) {
+      const int removed = removeEarlierRun(dir);
+      if (removed > 0)
+        std::printf("mpslosh: removed %d field and checkpoint files of an earlier run in %s\n", removed, dir.c_str());
+    }
+  }
+  if (comm.any(!problem.empty())) throw ConfigError(problem);
 }
 
 std::string clock(double seconds) {
@@ -114,59 +169,77 @@ FieldSelection selectFields(const std::vector<std::string> &names) {
 constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::Count);
 
 /// Running totals of the loop that a checkpoint must carry so that a restarted run continues
-/// its statistics and its sampling clocks.
+/// its statistics and its sampling clocks, saved by name (/run/totals/<name>).
 struct LoopState {
   RunStatistics stats;
   double ghost_sum = 0.0, imbalance_sum = 0.0, earlier_wall_time = 0.0;
   double next_probe = 0.0, next_output = 0.0, next_checkpoint = 0.0;
+  std::vector<double> stage_seconds; ///< of the run before a restart
 
-  /// The totals and the stage timers' seconds, as one vector.
-  std::vector<double> pack(const std::vector<double> &timer_seconds) const {
-    std::vector<double> v = numbers();
-    v.insert(v.end(), timer_seconds.begin(), timer_seconds.end());
+  /// The totals and the stage timers' seconds (as "stage_seconds_<Stage>"), by name.
+  std::vector<NamedValue> pack(const std::vector<double> &timer_seconds) const {
+    std::vector<NamedValue> v = {{"steps", static_cast<double>(stats.steps)},
+                                 {"ksp_iterations_sum", stats.ksp_iterations_sum},
+                                 {"ksp_iterations_max", static_cast<double>(stats.ksp_iterations_max)},
+                                 {"max_velocity", stats.max_velocity},
+                                 {"max_courant", stats.max_courant},
+                                 {"min_density_ratio", stats.min_density_ratio},
+                                 {"max_density_ratio", stats.max_density_ratio},
+                                 {"wall_clamps", static_cast<double>(stats.wall_clamps)},
+                                 {"ghost_sum", ghost_sum},
+                                 {"imbalance_sum", imbalance_sum},
+                                 {"earlier_wall_time", earlier_wall_time},
+                                 {"next_probe", next_probe},
+                                 {"next_output", next_output},
+                                 {"next_checkpoint", next_checkpoint},
+                                 {"min_dt", stats.min_dt}};
+    for (std::size_t s = 0; s < kStageCount; ++s)
+      v.push_back({stageKey(s), s < timer_seconds.size() ? timer_seconds[s] : 0.0});
     return v;
   }
-  std::vector<double> numbers() const {
-    return {static_cast<double>(stats.steps), stats.ksp_iterations_sum, static_cast<double>(stats.ksp_iterations_max),
-            stats.max_velocity, stats.max_courant, stats.min_density_ratio, stats.max_density_ratio,
-            static_cast<double>(stats.wall_clamps), ghost_sum, imbalance_sum, earlier_wall_time, next_probe,
-            next_output, next_checkpoint, stats.min_dt};
+  void unpack(const std::vector<NamedValue> &saved, const std::string &path) {
+    const auto get = [&](const std::string &name) {
+      for (const NamedValue &v : saved)
+        if (v.name == name) return v.value;
+      throw ConfigError("-restart: " + path + " has no run total '" + name + "' (/run/totals)");
+    };
+    stats.steps = static_cast<long>(get("steps"));
+    stats.ksp_iterations_sum = get("ksp_iterations_sum");
+    stats.ksp_iterations_max = static_cast<int>(get("ksp_iterations_max"));
+    stats.max_velocity = get("max_velocity");
+    stats.max_courant = get("max_courant");
+    stats.min_density_ratio = get("min_density_ratio");
+    stats.max_density_ratio = get("max_density_ratio");
+    stats.wall_clamps = static_cast<std::int64_t>(get("wall_clamps"));
+    ghost_sum = get("ghost_sum");
+    imbalance_sum = get("imbalance_sum");
+    earlier_wall_time = get("earlier_wall_time");
+    next_probe = get("next_probe");
+    next_output = get("next_output");
+    next_checkpoint = get("next_checkpoint");
+    stats.min_dt = get("min_dt");
+    stage_seconds.clear();
+    for (std::size_t s = 0; s < kStageCount; ++s) stage_seconds.push_back(get(stageKey(s)));
   }
-  std::vector<double> stage_seconds; ///< of the run before a restart
-  void unpack(const std::vector<double> &v) {
-    if (v.size() != 15 + kStageCount)
-      throw ConfigError("-restart: the checkpoint's run totals are not those of this version");
-    stats.steps = static_cast<long>(v[0]);
-    stats.ksp_iterations_sum = v[1];
-    stats.ksp_iterations_max = static_cast<int>(v[2]);
-    stats.max_velocity = v[3];
-    stats.max_courant = v[4];
-    stats.min_density_ratio = v[5];
-    stats.max_density_ratio = v[6];
-    stats.wall_clamps = static_cast<std::int64_t>(v[7]);
-    ghost_sum = v[8];
-    imbalance_sum = v[9];
-    earlier_wall_time = v[10];
-    next_probe = v[11];
-    next_output = v[12];
-    next_checkpoint = v[13];
-    stats.min_dt = v[14];
-    stage_seconds.assign(v.begin() + 15, v.end());
+
+private:
+  static std::string stageKey(std::size_t s) {
+    return std::string("stage_seconds_") + StageTimers::name(static_cast<Stage>(s));
   }
 };
 
-void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
-                  const RunStatistics &stats, const RunTotals &totals) {
+/// summary.json's layout: 1 with "format_version" (before it the file carried none).
+constexpr int kSummaryFormat = 1;
+
+/// summary.json's text (rank 0).
+std::string summaryText(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
+                        const RunStatistics &stats, const RunTotals &totals, std::int64_t lost, double peak_rss,
+                        const std::vector<double> &stage_seconds) {
   const double particle_steps = static_cast<double>(totals.fluid) * std::max<long>(1, stats.steps);
-  const std::int64_t lost = stepper.particlesOutsideTank();
-  const double peak_rss = comm.max(peakRssMb());
-  std::vector<double> stage_seconds;
-  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-    stage_seconds.push_back(comm.max(stepper.timers().seconds(static_cast<Stage>(s))));
-  if (!comm.isRoot()) return;
-  std::ofstream out(config.output_dir + "/summary.json");
+  std::ostringstream out;
   out.precision(10);
   out << "{\n"
+      << "  \"format_version\": " << kSummaryFormat << ",\n"
       << "  \"case\": \"" << config.case_name << "\",\n"
       << "  \"ranks\": " << comm.size() << ",\n"
       << "  \"fluid_particles\": " << totals.fluid << ",\n"
@@ -197,6 +270,22 @@ void writeSummary(const CaseConfig &config, const Communicator &comm, const Time
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     out << (s ? ", " : "") << "\"" << StageTimers::name(static_cast<Stage>(s)) << "\": " << stage_seconds[s];
   out << "}\n}\n";
+  return out.str();
+}
+
+/// Writes summary.json (collective: every rank throws if rank 0 cannot write it).
+void writeSummary(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
+                  const RunStatistics &stats, const RunTotals &totals) {
+  const std::int64_t lost = stepper.particlesOutsideTank();
+  const double peak_rss = comm.max(peakRssMb());
+  std::vector<double> stage_seconds;
+  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
+    stage_seconds.push_back(comm.max(stepper.timers().seconds(static_cast<Stage>(s))));
+  std::string failed;
+  if (comm.isRoot()) failed = writeWhole(config.output_dir + "/summary.json", summaryText(config, comm, stepper, stats,
+                                                                                          totals, lost, peak_rss,
+                                                                                          stage_seconds));
+  if (comm.any(!failed.empty())) throw Error(failed);
 }
 
 /// One run: the time loop and everything it writes. Every member function is collective.
@@ -259,10 +348,12 @@ void SimulationRun::restore() {
   if (state.time > m_config.time_end * (1 + 1e-12))
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");
-  m_loop.unpack(state.totals);
+  m_loop.unpack(state.totals, path);
   m_stepper.timers().addEarlier(m_loop.stage_seconds);
   m_stepper.restore(std::move(particles), state);
-  if (m_index) m_index->restore(state.step);
+  rootCollective(m_comm, [&] {
+    if (m_index) m_index->restore(state.step);
+  });
   if (m_comm.isRoot()) {
     std::printf("mpslosh: restart from %s at step %ld, t = %g s (%s)\n", path.c_str(), state.step, state.time,
                 state.same_layout ? "same ranks and cells" : "re-partitioned for this rank count");
@@ -362,11 +453,16 @@ void SimulationRun::writeFields() {
   ScopedStage stage(m_stepper.timers(), Stage::Output);
   const TankPose pose = m_stepper.pose();
   const FieldOutputRecord record = m_writer->write(m_stepper.particles(), pose, m_stepper.step(), m_stepper.wallLayout());
-  if (m_index) m_index->add(record, pose);
+  rootCollective(m_comm, [&] {
+    if (m_index) m_index->add(record, pose);
+  });
 }
 
 void SimulationRun::checkpoint(const char *why) {
   ScopedStage stage(m_stepper.timers(), Stage::Checkpoint);
+  if (m_comm.any(!m_recorder->intact()))
+    throw Error("cannot write " + m_config.output_dir + "/probes.csv (disk full?); no checkpoint written at step " +
+                std::to_string(m_stepper.step()));
   CheckpointState state = m_stepper.checkpointState();
   LoopState saved = m_loop;
   saved.earlier_wall_time += MPI_Wtime() - m_started;
@@ -383,7 +479,8 @@ void SimulationRun::checkpoint(const char *why) {
 } // namespace
 
 void runSimulation(const CaseConfig &config, const Communicator &comm) {
-  createOutputFolder(config, comm);
+  refuseIfTooLarge(config, comm);
+  prepareOutputFolder(config, comm);
   SimulationRun run(config, comm);
   run.run();
 }

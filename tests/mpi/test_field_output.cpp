@@ -142,7 +142,11 @@ TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in
   state.partitions = 2;
   state.last_partition_step = 120;
   state.cell_owner = d.decomposition.owners();
-  state.totals = {1.0, 2.0, 3.0};
+  state.totals = {{"a", 1.0}, {"b", 2.0}, {"c", 3.0}}; // read back in name order
+  state.spacing = 0.025;
+  state.step_dt = 7e-4;
+  state.dt_origin_step = 250;
+  state.previous_dt = 8e-4;
   const std::string path = writeCheckpoint(dir, d.owned, state, d.comm);
   CHECK(resolveCheckpoint(dir) == path);
 
@@ -154,6 +158,10 @@ TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in
   CHECK(read.partitions == 2);
   CHECK(read.last_partition_step == 120);
   CHECK(read.totals == state.totals);
+  CHECK(read.spacing == 0.025);
+  CHECK(read.step_dt == 7e-4);
+  CHECK(read.dt_origin_step == 250);
+  CHECK(read.previous_dt == 8e-4);
   CHECK(allRanks(d.comm, read.cell_owner == state.cell_owner));
   const std::size_t n = d.owned.ownedCount();
   bool same = back.ownedCount() == n;

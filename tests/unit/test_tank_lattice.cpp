@@ -93,3 +93,17 @@ TEST_CASE("a depth that is no whole number of layers is filled short, and says h
   CHECK(notes[0].find("fluid extent along z of 0.093 m holds 18 particle layers, 0.09 m: 3.2 % less") !=
         std::string::npos);
 }
+
+TEST_CASE("count() gives the particles forEachParticle makes, by kind", "[lattice]") {
+  for (const CaseConfig &c : {test::smallTank(0.01, 0.1), tankOf({0.403, 0.207, 0.31}, 0.117, 0.01)}) {
+    LatticeCounts made;
+    TankLattice(c).forEachParticle([&](const Vec3 &, ParticleKind kind, GlobalId) {
+      (kind == ParticleKind::Fluid ? made.fluid : kind == ParticleKind::Wall ? made.wall : made.dummy) += 1;
+    });
+    const LatticeCounts counted = TankLattice(c).count();
+    CHECK(counted.fluid == made.fluid);
+    CHECK(counted.wall == made.wall);
+    CHECK(counted.dummy == made.dummy);
+    CHECK(made.fluid > 0);
+  }
+}
