@@ -223,6 +223,12 @@ def check_signal(args):
     summary = json.load(open(os.path.join(out, "summary.json")))
     print(f"signal: stopped at step {stopped_step}, resumed to step {summary['steps']}")
     checks.append(("the restart finishes the run", resumed.returncode == 0 and summary["completed"] is True, ""))
+    # output.checkpoint_wall_minutes: at 1e-4 min (6 ms) every step is past the interval
+    wall = run(args, ["-output_dir", os.path.join(out, "wall_clock"), "-time_end", str(4 * summary["dt"]),
+                      "-output_checkpoint_wall_minutes", "1e-4"])
+    said = wall.stdout.count("checkpoint (wall clock)")
+    checks.append(("a wall-clock checkpoint interval writes checkpoints", wall.returncode == 0 and said >= 2,
+                   f"exit {wall.returncode}, {said} wall-clock checkpoints"))
     return checks
 
 

@@ -37,7 +37,10 @@ def run(args, extra, timeout, force=True):
     """A run from t = 0 replaces an earlier one in its folder (-force) unless force is False."""
     cmd = [args.mpirun, "-np", str(args.ranks), args.exe] + extra + (["-force"] if force and "-restart" not in extra else [])
     print("+ " + " ".join(cmd), flush=True)
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
+    except subprocess.TimeoutExpired:
+        return subprocess.CompletedProcess(cmd, -9, "", f"hung: no exit within {timeout} s")
 
 
 def read_probe(path, name):
@@ -105,42 +108,124 @@ REQUIRED_KEYS = ["ranks", "fluid_particles", "wall_particles", "steps", "simulat
                  "max_velocity", "min_number_density_ratio", "max_number_density_ratio"]
 
 
+def write(path, text, mode="w"):
+    with open(path, mode) as f:
+        f.write(text)
+    return path
+
+
+def hostile_checkpoints(out, checkpoint):
+    """A truncated, a random and a corrupted (8 bytes inverted in the middle: particle data)
+    copy of a valid checkpoint."""
+    data = open(checkpoint, "rb").read()
+    middle = bytearray(data)
+    for k in range(len(data) // 2, len(data) // 2 + 8):
+        middle[k] ^= 0xFF
+    return (write(os.path.join(out, "truncated.h5"), data[:len(data) // 2], "wb"),
+            write(os.path.join(out, "random.h5"), bytes((k * 7919 + 13) % 256 for k in range(5000)), "wb"),
+            write(os.path.join(out, "corrupted.h5"), bytes(middle), "wb"))
+
+
+def small_file_system(path, size):
+    """Mounts a tmpfs of `size` at path; None when it works, else why not (the cases are skipped)."""
+    os.makedirs(path, exist_ok=True)
+    subprocess.run(["umount", path], capture_output=True)
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", path], capture_output=True, text=True)
+    return None if r.returncode == 0 else f"mount -t tmpfs refused: {r.stderr.strip()[:120]}"
+
+
+def disk_full_checks(args, small):
+    """A full disk during a checkpoint and during a field write: exit 1, one line, and the
+    previous checkpoint restarts (hydrostatic_coarse: checkpoints of 1.7 MB, field files of 0.4 MB)."""
+    checks = []
+    ck = os.path.join(small, "checkpoint_full")
+    r = run(args, [args.case, "-output_dir", ck, "-time_end", "0.008", "-output_checkpoint_every", "0.002",
+                   "-output_checkpoint_keep", "10"], timeout=120)
+    checks.append(one_line("disk full during a checkpoint", r, "not written: HDF5 file"))
+    checks.append(restartable("... the previous checkpoint restarts", args, ck, "checkpoint_0000002"))
+    subprocess.run(["rm", "-rf", ck])
+    fl = os.path.join(small, "fields_full")
+    first = run(args, [args.case, "-output_dir", fl, "-time_end", "0.002"], timeout=120)
+    r = run(args, [args.case, "-output_dir", fl, "-time_end", "0.02", "-output_every", "0.001", "-restart", fl],
+            timeout=120)
+    checks.append(one_line("disk full during a field write", r, "fields/step_") if first.returncode == 0
+                  else ("disk full during a field write", False, "the first run failed: " + first.stderr[-200:]))
+    checks.append(restartable("... the previous checkpoint restarts", args, fl, "checkpoint_0000002"))
+    return checks
+
+
+def restartable(name, args, folder, expected):
+    r = run(args, [args.case, "-output_dir", os.path.join(args.out, "restarted"), "-time_end", "0.003",
+                   "-restart", folder, "-force"], timeout=120)
+    return (name, r.returncode == 0 and expected in r.stdout, f"exit {r.returncode}: {r.stderr[-200:]}")
+
+
+def one_line(name, result, expected):
+    lines = [l for l in result.stderr.splitlines() if l.startswith("mpslosh:")]
+    ok = result.returncode == 1 and len(lines) == 1 and expected in lines[0]
+    return (name, ok, f"exit {result.returncode}, message {lines!r}")
+
+
 def check_errors(args):
-    os.makedirs(args.out, exist_ok=True)
-    malformed = os.path.join(args.out, "malformed.yaml")
-    with open(malformed, "w") as f:
-        f.write("tank: {length: 0.8, width: 0.35\nfluid: {depth: 0.25}\n")
-    unknown = os.path.join(args.out, "unknown.yaml")
-    with open(unknown, "w") as f:
-        f.write(open(args.case).read() + "\nsloshing:\n  colour: blue\n")
-    short = [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_end", "0.005"]
-    valid = os.path.join(args.out, "valid")  # a checkpoint to restart from with the wrong spacing
+    out = args.out
+    os.makedirs(out, exist_ok=True)
+    malformed = write(os.path.join(out, "malformed.yaml"), "tank: {length: 0.8, width: 0.35\nfluid: {depth: 0.25}\n")
+    case_text = open(args.case).read()
+    unknown = write(os.path.join(out, "unknown.yaml"), case_text + "\nsloshing:\n  colour: blue\n")
+    duplicate = write(os.path.join(out, "duplicate.yaml"), case_text + "\ntank: {length: 0.8}\n")
+    empty = write(os.path.join(out, "empty.yaml"), "")
+    binary = write(os.path.join(out, "binary.yaml"), b"\x7fELF\x02\x01\x01" + bytes(range(256)) * 4, "wb")
+    short = [args.case, "-output_dir", os.path.join(out, "run"), "-time_end", "0.005"]
+    valid = os.path.join(out, "valid")  # a finished run: its folder, its checkpoint
     prepared = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300)
-    bad_motion = os.path.join(args.out, "bad_motion.csv")
-    with open(bad_motion, "w") as f:
-        f.write("time,surge\n0,0\n0.001,abc\n")
-    short_motion = os.path.join(args.out, "short_motion.csv")
-    with open(short_motion, "w") as f:
-        f.write("time,surge\n0,0\n0.001,0\n0.002,0\n0.003,0\n")
+    motion = {name: write(os.path.join(out, name + ".csv"), "time,surge\n" + rows) for name, rows in (
+        ("bad_motion", "0,0\n0.001,abc\n"),
+        ("short_motion", "0,0\n0.001,0\n0.002,0\n0.003,0\n"),
+        ("nan_motion", "0,0\n0.001,nan\n0.002,0\n0.003,0\n0.01,0\n"),
+        ("unordered_motion", "0,0\n0.002,0\n0.001,0\n0.003,0\n0.01,0\n"),
+        ("few_motion", "0,0\n0.005,0\n0.01,0\n"))}
+    no_motion = ["-motion_surge_amplitude", "0", "-motion_file"]
+    not_a_folder = write(os.path.join(out, "a_file"), "not a folder\n")
+    checkpoint = os.path.join(valid, "checkpoints", "checkpoint_0000004.h5")
+    truncated, random_file, corrupted = hostile_checkpoints(out, checkpoint) if os.path.exists(checkpoint) else [""] * 3
     cases = [
-        ("missing case file", [os.path.join(args.out, "no_such_case.yaml")], "cannot open case file"),
+        ("missing case file", [os.path.join(out, "no_such_case.yaml")], "cannot open case file"),
         ("malformed YAML", [malformed], "YAML syntax error"),
         ("unknown key in the file", [unknown], "unknown key 'sloshing.colour'"),
+        ("duplicate key in the file", [duplicate], "duplicate key 'tank.length'"),
+        ("empty case file", [empty], "empty.yaml:1: the case file is empty"),
+        ("binary case file", [binary], "binary.yaml:"),
         ("misspelled option", short + ["-time_endd", "1"], "unknown option -time_endd"),
         ("negative size", short + ["-tank_length", "-1"], "tank.length must be positive"),
         ("fluid outside the tank", short + ["-fluid_depth", "0.7"], "exceeds tank.height"),
+        ("list of the wrong length", short + ["-probes_P", "0,0.175"], "expected a list of 3 numbers, got 2"),
         ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
         ("probe on no wall", short + ["-probes_P", "0.3,0.175,0.0575"], "from the nearest tank wall"),
-        ("bad motion file", short + ["-motion_surge_amplitude", "0", "-motion_file", bad_motion],
-         "bad_motion.csv:3: 'abc' is not a number"),
-        ("motion file ends before the run", short + ["-motion_file", short_motion],
+        ("bad motion file", short + no_motion + [motion["bad_motion"]], "bad_motion.csv:3: 'abc' is not a number"),
+        ("motion file with NaN", short + no_motion + [motion["nan_motion"]], "nan_motion.csv:3: 'nan' is not a number"),
+        ("motion file with non-monotonic time", short + no_motion + [motion["unordered_motion"]],
+         "unordered_motion.csv:4: time 0.001 does not increase"),
+        ("motion file with too few rows", short + no_motion + [motion["few_motion"]], "only 3 rows; at least 4"),
+        ("motion file ends before the run", short + ["-motion_file", motion["short_motion"]],
          "ends at t = 0.003 s, before time.end = 0.005 s"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
-        ("restart from nothing", short + ["-restart", os.path.join(args.out, "no_such_run")], "no such file or folder"),
+        ("restart from nothing", short + ["-restart", os.path.join(out, "no_such_run")], "no such file or folder"),
         ("restart with another spacing", short + ["-restart", valid, "-particles_spacing", "0.02"],
          "must stay the same"),
-        ("time step too large", [args.case, "-output_dir", os.path.join(args.out, "run"), "-time_dt", "0.05",
+        ("restart from a truncated checkpoint", short + ["-restart", truncated],
+         "truncated.h5 is not a readable mpslosh checkpoint (truncated or corrupt?)"),
+        ("restart from a file of random bytes", short + ["-restart", random_file],
+         "random.h5 is not a readable mpslosh checkpoint"),
+        ("restart from a checkpoint with 8 bytes overwritten", short + ["-restart", corrupted],
+         "corrupted.h5: the particle data do not match the checkpoint's checksum"),
+        ("time step too large", [args.case, "-output_dir", os.path.join(out, "run"), "-time_dt", "0.05",
                                  "-time_end", "1"], "reduce time.dt"),
+        ("output folder that cannot be created", [args.case, "-output_dir", os.path.join(not_a_folder, "run")],
+         "cannot create output folder"),
+        ("output folder that cannot be written", [args.case, "-output_dir", "/proc/self"],
+         "output folder '/proc/self' is not writable"),
+        ("case that will not fit in memory", short + ["-particles_spacing", "0.0005"],
+         "will not fit in memory"),
     ]
     checks = [("a valid short run for the restart cases", prepared.returncode == 0, prepared.stderr[-300:])]
     for name, extra, expected in cases:
@@ -149,9 +234,19 @@ def check_errors(args):
         except subprocess.TimeoutExpired:
             checks.append((name, False, "hung (no exit within 300 s)"))
             continue
-        lines = [l for l in result.stderr.splitlines() if l.startswith("mpslosh:")]
-        ok = result.returncode == 1 and len(lines) == 1 and expected in lines[0]
-        checks.append((name, ok, f"exit {result.returncode}, message {lines!r}"))
+        checks.append(one_line(name, result, expected))
+    rerun = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300, force=False)
+    checks.append(one_line("output folder that holds a finished run (no -force)", rerun,
+                           f"output folder '{valid}' holds a finished run"))
+    small = os.path.join(out, "small_fs")
+    why_not = small_file_system(small, "2m")
+    if why_not:
+        print(f"SKIP: disk full during a checkpoint or a field write ({why_not})")
+        return checks
+    try:
+        checks += disk_full_checks(args, small)
+    finally:
+        subprocess.run(["umount", small], capture_output=True)
     return checks
 
 

@@ -194,6 +194,9 @@ void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
   c.output_fields = fieldList(in.string("output.fields", "velocity,pressure,number_density,kind,owner,id"));
   c.checkpoint_every = in.real("output.checkpoint_every", 0.0);
   c.checkpoint_keep = in.integer("output.checkpoint_keep", 2);
+  c.checkpoint_wall_minutes = in.real("output.checkpoint_wall_minutes", 30.0);
+  require(c.checkpoint_wall_minutes >= 0,
+          "output.checkpoint_wall_minutes must not be negative, got " + str(c.checkpoint_wall_minutes));
   c.restart = in.string("restart", "");
   c.force = in.has("force");
   require(c.checkpoint_every >= 0, "output.checkpoint_every must not be negative, got " + str(c.checkpoint_every));
@@ -328,6 +331,7 @@ std::string toYaml(const CaseConfig &c) {
   for (const std::string &f : c.output_fields) fields += ", " + f;
   y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", fields: [" << fields
     << "], checkpoint_every: " << c.checkpoint_every << ", checkpoint_keep: " << c.checkpoint_keep
+    << ", checkpoint_wall_minutes: " << c.checkpoint_wall_minutes
     << ", probe_every: " << c.probe_every
     << ", probe_mode: " << (c.probe_mode == ProbeMode::Sphere ? "sphere" : "wall")
     << ", probe_footprint: " << c.probe_footprint << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";

@@ -92,6 +92,7 @@ struct CaseConfig {
   std::vector<std::string> output_fields; ///< besides position: velocity, pressure, number_density, kind, owner, id
   double checkpoint_every = 0.0;          ///< s; 0: only at the end and on SIGTERM/SIGUSR1
   int checkpoint_keep = 2;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
+  double checkpoint_wall_minutes = 30.0;  ///< a checkpoint after this much wall time since the last (0: off)
   std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
   bool force = false;                     ///< -force (command line only): a run from t = 0 may replace a finished one
   double probe_every = 0.0;

@@ -30,6 +30,8 @@ std::vector<CaseKey> buildKeys() {
       {"output_every", "s", "field output interval, HDF5 + XDMF (0 = none, no I/O time)"},
       {"output_fields", "-", "fields written besides position (default all: velocity, pressure, number_density, kind, owner, id)"},
       {"output_checkpoint_every", "s", "checkpoint interval (default 0: only at the end and on SIGTERM/SIGUSR1)"},
+      {"output_checkpoint_wall_minutes", "min", "a checkpoint after this much wall-clock time since the last one "
+                                               "(default 30; 0 = off): a killed job loses at most that much"},
       {"output_checkpoint_keep", "-", "newest checkpoints kept in OUTPUT_DIR/checkpoints (default 2)"},
       {"output_probe_every", "s", "probe sampling interval (0 = every step, default)"},
       {"output_probe_mode", "-", "wall: wetted wall particles in the sensor's footprint, pressure carried to the probe "

@@ -334,6 +334,7 @@ private:
   RunTotals m_totals;
   double m_loop_started = 0.0;
   double m_first_time = 0.0;
+  double m_last_checkpoint_wall = 0.0; ///< MPI_Wtime of the last checkpoint (or of the loop's start)
 };
 
 void SimulationRun::restore() {
@@ -386,11 +387,18 @@ void SimulationRun::run() {
   m_loop_started = MPI_Wtime();
   m_first_time = m_stepper.time();
   bool stopped = false;
+  const double wall_interval = 60.0 * m_config.checkpoint_wall_minutes;
+  m_last_checkpoint_wall = MPI_Wtime();
   while (!m_stepper.finished() && !stopped) {
     afterStep(m_stepper.advance());
-    if (m_comm.any(g_stop_signal != 0)) {
+    // one reduction a step for both: 1 = a stop signal, 2 = the wall-clock interval is due (rank clocks differ)
+    const bool wall_due = wall_interval > 0 && MPI_Wtime() - m_last_checkpoint_wall >= wall_interval;
+    const std::int64_t due = m_comm.max(static_cast<std::int64_t>((g_stop_signal != 0 ? 1 : 0) | (wall_due ? 2 : 0)));
+    if (due & 1) {
       checkpoint(g_stop_signal == SIGTERM ? "SIGTERM" : "SIGUSR1");
       stopped = true;
+    } else if ((due & 2) && !m_stepper.finished()) {
+      checkpoint("wall clock");
     }
   }
   if (!stopped) checkpoint("end of run");
@@ -468,6 +476,7 @@ void SimulationRun::checkpoint(const char *why) {
   saved.earlier_wall_time += MPI_Wtime() - m_started;
   state.totals = saved.pack(m_stepper.timers().allSeconds());
   const std::string path = writeCheckpoint(m_config.output_dir, m_stepper.particles(), state, m_comm);
+  m_last_checkpoint_wall = MPI_Wtime();
   if (m_comm.isRoot()) {
     pruneCheckpoints(m_config.output_dir, m_config.checkpoint_keep);
     std::printf("mpslosh: checkpoint (%s) at step %ld, t = %g s: %s\n", why, m_stepper.step(), m_stepper.time(),
