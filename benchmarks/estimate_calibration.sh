@@ -14,8 +14,8 @@ mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_mpi_yield_when_idle=1
 exe="$root/build/mpslosh"
 sway="$root/cases/sway_kanglee_coarse.yaml"
-run() { local ranks="$1" dir="$2"; shift 2; echo "+ mpirun -np $ranks mpslosh $* -output_dir $out/$dir"
-  mpirun -np "$ranks" "$exe" "$@" -output_dir "$out/$dir" >"$out/$dir.log" 2>&1; }
+run() { local ranks="$1" dir="$2"; shift 2; echo "+ mpirun -np $ranks mpslosh $* -output_dir $out/$dir -force"
+  mpirun -np "$ranks" "$exe" "$@" -output_dir "$out/$dir" -force >"$out/$dir.log" 2>&1; }
 run 1 l050_np1 "$sway" -particles_spacing 0.05 -time_end 0.2 -output_every 0.05
 run 1 l025_np1 "$sway" -particles_spacing 0.025 -time_end 0.06 -output_every 0.02
 run 1 l0125_np1 "$sway" -particles_spacing 0.0125 -time_end 0.016 -output_every 0.008

@@ -41,7 +41,7 @@ def main():
                                          "--counts-json"], check=True, capture_output=True, text=True).stdout)
         dt = subprocess.run([sys.executable, "-c", f"import yaml; print(yaml.safe_load(open('{case}'))['time']['dt'])"],
                             check=True, capture_output=True, text=True).stdout.strip()
-        cmd = [args.mpirun, "-n", "1", args.exe, case, *opts, "-time_end", dt, "-output_every", "0", "-output_dir", out]
+        cmd = [args.mpirun, "-n", "1", args.exe, case, *opts, "-time_end", dt, "-output_every", "0", "-output_dir", out, "-force"]
         r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
         if r.returncode != 0:
             print(f"FAIL: {name} {' '.join(opts)}: mpslosh exit {r.returncode}: {r.stderr[-500:]}")
