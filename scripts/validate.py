@@ -209,18 +209,15 @@ def bin_max(t, y, t0, t1, width=BIN):
 def envelope_rms_difference(t, y, t_ref, y_ref, t0, t1):
     """RMS of (run - reference) upper envelopes: the largest sample of each 5 ms bin of both, on the
     common bins; the SPHERIC file is such a min/max envelope, so this compares like with like."""
-    a_t, a = bin_max(t, y, t0, t1)
-    b_t, b = bin_max(t_ref, y_ref, t0, t1)
-    common, ia, ib = np.intersect1d(np.round(a_t, 6), np.round(b_t, 6), return_indices=True)
-    if len(common) == 0:
-        return None
-    return float(np.sqrt(np.mean((a[ia] - b[ib]) ** 2)))
+    return rms_difference(t, y, t_ref, y_ref, t0, t1, binning=bin_max)
 
 
-def rms_difference(t, y, t_ref, y_ref, t0, t1):
-    """RMS of (run - reference) over [t0, t1], both averaged into BIN-wide bins, on the common bins."""
-    a_t, a = bin_mean(t, y, t0, t1)
-    b_t, b = bin_mean(t_ref, y_ref, t0, t1)
+def rms_difference(t, y, t_ref, y_ref, t0, t1, binning=None):
+    """RMS of (run - reference) over [t0, t1], both reduced into BIN-wide bins (means unless
+    `binning` says otherwise), on the common bins."""
+    binning = binning or bin_mean
+    a_t, a = binning(t, y, t0, t1)
+    b_t, b = binning(t_ref, y_ref, t0, t1)
     common, ia, ib = np.intersect1d(np.round(a_t, 6), np.round(b_t, 6), return_indices=True)
     if len(common) == 0:
         return None
