@@ -63,7 +63,8 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
   if (m_gradient_form == GradientForm::Minimum)
     for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
       const std::size_t j = narrow.index[k];
-      base = std::min(base, pressureOf(j, x[j] - x[i]));
+      const Vec3 rij = x[j] - x[i];
+      if (norm2(rij) < m_wg.re * m_wg.re) base = std::min(base, pressureOf(j, rij)); // rows may reach past re
     }
   const double sign = m_gradient_form == GradientForm::Minimum ? -1.0 : 1.0;
   Vec3 grad;

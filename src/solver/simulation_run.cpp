@@ -265,6 +265,7 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
       << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
       << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
       << "  \"repartitions\": " << stepper.repartitions() << ",\n"
+      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n"
       << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
       << "  \"stage_seconds_max_rank\": {";
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)

@@ -72,10 +72,6 @@ StepFigures TimeStepper::advance() {
     ScopedStage stage(m_timers, Stage::Halo);
     exchangeGhosts();
   }
-  if (m_config.viscosity > 0) { // the viscous Laplacian needs neighbours at r^n
-    ScopedStage stage(m_timers, Stage::Neighbors);
-    findNeighbors();
-  }
   {
     ScopedStage stage(m_timers, Stage::Predict);
     predict(m_kinematics);
@@ -86,17 +82,23 @@ StepFigures TimeStepper::advance() {
   }
   {
     ScopedStage stage(m_timers, Stage::Neighbors);
-    findNeighbors();
+    findNeighbors(); // the step's one neighbour list, at r*
   }
-  bool collided = false;
+  if (m_config.viscosity > 0) {
+    ScopedStage stage(m_timers, Stage::Predict);
+    addViscousTerm();
+    refreshGhostPrediction();
+  }
+  double collision_shift = 0.0;
   {
     ScopedStage stage(m_timers, Stage::Predict);
-    collided = resolveCollisions();
+    collision_shift = resolveCollisions();
     checkHaloReach();
   }
-  if (collided) { // collisions moved particles after the lists were built
+  if (collision_shift > 0.5 * listSkin()) { // a pair may have come within re: the list is stale
     ScopedStage stage(m_timers, Stage::Neighbors);
     findNeighbors();
+    ++m_list_rebuilds;
   }
   {
     ScopedStage stage(m_timers, Stage::FreeSurface);
@@ -130,7 +132,7 @@ StepFigures TimeStepper::advance() {
   if (figures.bad_particle >= 0)
     throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
                           " has a non-finite position or velocity");
-  const double limit = 0.5 * m_config.skin * m_config.spacing;
+  const double limit = haloReachLimit();
   if (figures.max_displacement > limit)
     throw SimulationError(runawayMessage(m_step, m_time, figures.max_displacement));
   chooseNextDt(figures.max_velocity);
@@ -242,31 +244,46 @@ void TimeStepper::exchangeGhosts() {
   m_halo.gather(m_particles.globalId());
 }
 
+double TimeStepper::listSkin() const { return kNeighborListSkin * m_config.spacing; }
+
 void TimeStepper::findNeighbors() {
+  // lists reach a skin beyond both radii, so that the collisions' small moves leave them
+  // complete (every operator weighs a pair by W(r), which is 0 from re on)
   const auto &kind = m_particles.kind();
-  buildNeighborList(m_particles.position(), m_particles.ownedCount(), m_operators.laplacianWeight().re,
-                    m_operators.gradientWeight().re, [&](std::size_t i) { return kind[i] != ParticleKind::Dummy; },
-                    m_neighbors);
+  buildNeighborList(m_particles.position(), m_particles.ownedCount(), m_operators.laplacianWeight().re + listSkin(),
+                    m_operators.gradientWeight().re + listSkin(),
+                    [&](std::size_t i) { return kind[i] != ParticleKind::Dummy; }, m_neighbors);
 }
 
 void TimeStepper::predict(const TankKinematics &kinematics) {
+  // eq. (2), explicit part without viscosity: u* = u^n + dt f, r* = r^n + dt u*
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
-  const double dt = m_dt, nu = m_config.viscosity;
   m_start_position.assign(x.begin(), x.begin() + static_cast<long>(owned));
-  m_start_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
-  m_predicted_velocity.assign(u.begin(), u.begin() + static_cast<long>(owned));
+  m_start_velocity.assign(u.begin(), u.end()); // owned and ghosts: u^n for the viscous term
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
-    Vec3 acceleration = m_motion.bodyForce(kinematics, x[i], u[i]);
-    if (nu > 0) acceleration += nu * m_operators.laplacian(x, u, m_neighbors.wide, i); // eq. (6)
-    m_predicted_velocity[i] = u[i] + dt * acceleration;
+    u[i] += dt() * m_motion.bodyForce(kinematics, x[i], u[i]);
+    x[i] += dt() * u[i];
   }
+}
+
+void TimeStepper::addViscousTerm() {
+  // eq. (2)'s viscous part, u* += dt nu lap u^n (eq. 6), evaluated on the list at r*: the
+  // weights move by dt |u| / l0 of a term of about 1e-3 g at nu = 1e-6, and the step keeps one
+  // neighbour list (ARCHITECTURE.md, "One neighbour list per step")
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  const std::size_t owned = m_particles.ownedCount();
+  const double nu = m_config.viscosity;
+  m_viscous_change.assign(owned, Vec3{});
+  for (std::size_t i = 0; i < owned; ++i)
+    if (m_particles.isFluid(i))
+      m_viscous_change[i] = (dt() * nu) * m_operators.laplacian(x, m_start_velocity, m_neighbors.wide, i);
   for (std::size_t i = 0; i < owned; ++i) {
-    if (!m_particles.isFluid(i)) continue;
-    u[i] = m_predicted_velocity[i];
-    x[i] += dt * u[i];
+    u[i] += m_viscous_change[i];
+    x[i] += dt() * m_viscous_change[i];
   }
 }
 
@@ -275,7 +292,7 @@ void TimeStepper::refreshGhostPrediction() {
   m_halo.gather(m_particles.velocity());
 }
 
-bool TimeStepper::resolveCollisions() {
+double TimeStepper::resolveCollisions() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
@@ -285,32 +302,36 @@ bool TimeStepper::resolveCollisions() {
     if (m_particles.isFluid(i))
       collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow, i, m_collision,
                                                 m_collision_change[i]);
-  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return false;
+  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return 0.0;
+  double shift = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     u[i] += m_collision_change[i];
     x[i] += m_dt * m_collision_change[i];
+    shift = std::max(shift, m_dt * norm(m_collision_change[i]));
   }
   m_halo.gather(x);
   m_halo.gather(u);
-  return true;
+  return m_comm.max(shift);
 }
 
 void TimeStepper::checkHaloReach() const {
-  // the halo was built at r^n: it holds every neighbour at r* only while no particle has moved
-  // more than half the skin
+  // the halo was built at r^n: it holds every neighbour at r* (within re and the list's skin)
+  // only while no particle has moved more than half of the halo's skin less the list's
   const auto &x = m_particles.position();
   double moved = 0.0;
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (m_particles.isFluid(i)) moved = std::max(moved, norm(x[i] - m_start_position[i]));
   moved = m_comm.max(moved);
-  if (!(moved <= 0.5 * m_config.skin * m_config.spacing))
+  if (!(moved <= haloReachLimit()))
     throw SimulationError(runawayMessage(m_step + 1, m_time + m_dt, moved));
 }
 
+double TimeStepper::haloReachLimit() const { return 0.5 * (m_config.skin * m_config.spacing - listSkin()); }
+
 std::string TimeStepper::runawayMessage(long step, double time, double moved) const {
   return at(step, time) + ": fluid particle " + describeFastest(moved) + " moved " +
-         std::to_string(moved / m_config.spacing) + " l0 in one step, more than half the skin (" +
-         std::to_string(0.5 * m_config.skin) + " l0); reduce time.dt or time.courant, or raise particles.skin";
+         std::to_string(moved / m_config.spacing) + " l0 in one step, more than the halo allows (" +
+         std::to_string(haloReachLimit() / m_config.spacing) + " l0); reduce time.dt or time.courant, or raise particles.skin";
 }
 
 void TimeStepper::detectFreeSurface() {
@@ -358,7 +379,7 @@ PressureSolveReport TimeStepper::solvePressure() {
     m_rhs[i] = (1.0 - gamma) * rho * divergence - gamma * rho / (tau * tau) * (n[i] - n0) / n0 -
                m_operators.dummyLaplacian(x, m_particles.kind(), m_neighbors.wide, i, m_dummy_gradient[i]);
   }
-  const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors.wide, m_rhs);
+  const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors, m_rhs);
   if (m_config.mps.clamp_negative_pressure) {
     auto &p = m_particles.pressure();
     for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) p[i] = std::max(0.0, p[i]);

@@ -5,8 +5,9 @@
 //   1. migrate       particles that left this rank's cells change owner (after a repartition
 //                    when the work per rank has drifted apart)
 //   2. halo          ghosts of the neighbour ranks' particles near this rank's cells
-//   3. predict       u* = u^n + dt (nu lap u^n + f),  r* = r^n + dt u*      (eq. 2, explicit part)
-//                    then the collision model keeps particles from overlapping (Lee et al. 2011)
+//   3. predict       u* = u^n + dt f, r* = r^n + dt u*; the step's one neighbour list at r*;
+//                    u* += dt nu lap u^n on it (eq. 2, explicit part); then the collision
+//                    model keeps particles from overlapping (Lee et al. 2011)
 //   4. free surface  n* at r*, asymmetry F; P = 0 on surface particles    (eqs. 4, 9-11)
 //   5. pressure      PPE with the mixed source, one distributed solve       (eq. 8)
 //   6. correct       u^{n+1} = u* - dt/rho grad P, r^{n+1} = r* + dt (u^{n+1} - u*)   (eq. 5)
@@ -36,6 +37,11 @@
 
 namespace mps {
 
+/// The neighbour lists' skin beyond the support radii, in l0: collisions move particles by
+/// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
+/// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient).
+constexpr double kNeighborListSkin = 0.05;
+
 class TimeStepper {
 public:
   TimeStepper(const CaseConfig &config, const Communicator &comm);
@@ -47,6 +53,8 @@ public:
   double time() const { return m_time; }
   bool finished() const { return m_time >= m_config.time_end - 1e-9 * m_config.dt; }
   long step() const { return m_step; }
+  /// Steps that built the neighbour list a second time (after large collision moves).
+  long listRebuilds() const { return m_list_rebuilds; }
   const ParticleSet &particles() const { return m_particles; }
   const MpsOperators &operators() const { return m_operators; }
   const StageTimers &timers() const { return m_timers; }
@@ -86,9 +94,16 @@ private:
   void exchangeGhosts();
   void findNeighbors();
   void predict(const TankKinematics &kinematics);
+  void addViscousTerm();
   void refreshGhostPrediction();
-  bool resolveCollisions(); ///< true when any rank had a collision
+  /// Applies the collision model; returns the largest move it gave a particle (all ranks).
+  double resolveCollisions();
   void checkHaloReach() const;
+  /// The neighbour lists reach this far beyond re (m).
+  double listSkin() const;
+  /// The largest move from r^n for which the halo built at r^n still holds every pair at r*.
+  double haloReachLimit() const;
+  double dt() const { return m_dt; }
   std::string runawayMessage(long step, double time, double moved) const;
   void detectFreeSurface();
   PressureSolveReport solvePressure();
@@ -124,7 +139,7 @@ private:
   std::vector<Vec3> m_start_position; ///< r^n of owned particles, for the displacement check
   std::vector<Vec3> m_start_velocity; ///< u^n of owned particles, for the source of eq. (8)
   std::vector<Vec3> m_source_rate;    ///< owned and ghost: the rate whose divergence eq. (8) removes
-  std::vector<Vec3> m_predicted_velocity;
+  std::vector<Vec3> m_viscous_change;
   std::vector<double> m_rhs;
   std::vector<Vec3> m_collision_change;
   std::vector<Vec3> m_pressure_gradient; ///< eq. (5) per owned particle, kept to reuse its storage
@@ -141,6 +156,7 @@ private:
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
+  long m_list_rebuilds = 0; ///< steps whose collisions moved a particle more than half the list skin
 };
 
 } // namespace mps
