@@ -61,6 +61,8 @@ public:
 
   /// The coefficient of (phi_j - phi_i) in eq. (6): 2D/(n0 lambda) W(r).
   double laplacianCoefficient(double r) const { return m_laplacian_scale * m_wl(r); }
+  /// 2D/(n0 lambda) of eq. (6).
+  double laplacianScale() const { return m_laplacian_scale; }
 
   /// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij), eq. (5), over the narrow
   /// row. Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from

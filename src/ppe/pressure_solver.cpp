@@ -4,6 +4,7 @@
 #include "core/petsc_check.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace mps {
@@ -18,6 +19,10 @@ const char *const kHypreDefaults[][2] = {
     {"-ppe_pc_hypre_boomeramg_P_max", "4"},
     {"-ppe_pc_hypre_boomeramg_agg_nl", "1"},
     {"-ppe_pc_hypre_boomeramg_strong_threshold", "0.5"},
+    // one forward sweep down, one backward up: symmetric (CG-safe), half the fine-level work of
+    // PETSc's default symmetric hybrid Gauss-Seidel on both legs (docs/performance.md)
+    {"-ppe_pc_hypre_boomeramg_relax_type_down", "l1-Gauss-Seidel"},
+    {"-ppe_pc_hypre_boomeramg_relax_type_up", "backward-l1-Gauss-Seidel"},
 };
 
 PetscErrorCode setDefaultOption(const char *name, const char *value) {
@@ -32,12 +37,14 @@ PetscErrorCode setDefaultOption(const char *name, const char *value) {
 
 PressureSolver::PressureSolver(const Communicator &comm, const MpsOperators &operators)
     : m_comm(comm), m_operators(operators),
+      m_narrow_laplacian(operators.spacing(), operators.gradientWeight().re, operators.gradientWeight().re),
       m_identity_scale(2.0 * MpsOperators::kDimension / operators.reference().lambda) {
   throwOnPetscError(createSolver(), "PressureSolver: creating the KSP");
 }
 
 PressureSolver::~PressureSolver() {
   MatDestroy(&m_matrix);
+  MatDestroy(&m_preconditioning_matrix);
   VecDestroy(&m_rhs);
   VecDestroy(&m_solution);
   KSPDestroy(&m_ksp);
@@ -56,6 +63,17 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(KSPSetInitialGuessNonzero(m_ksp, PETSC_TRUE));
   for (const auto &option : kHypreDefaults) PetscCall(setDefaultOption(option[0], option[1]));
   PetscCall(KSPSetFromOptions(m_ksp));
+  char matrix_type[64] = "hypre";
+  PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-mat_type", matrix_type, sizeof matrix_type, nullptr));
+  m_matrix_type = matrix_type;
+  PetscCheck(m_matrix_type == MATHYPRE || m_matrix_type == MATAIJ, m_comm.raw(), PETSC_ERR_ARG_WRONG,
+             "-ppe_mat_type must be hypre or aij");
+  PetscCall(PetscLogEventRegister("PPEAssembly", MAT_CLASSID, &m_assembly_event));
+  char stencil[16] = "wide";
+  PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-amg_stencil", stencil, sizeof stencil, nullptr));
+  PetscCheck(std::string(stencil) == "wide" || std::string(stencil) == "narrow", m_comm.raw(), PETSC_ERR_ARG_WRONG,
+             "-ppe_amg_stencil must be wide or narrow");
+  m_amg_narrow = std::string(stencil) == "narrow";
   PetscInt setup_every = 1;
   PetscBool set = PETSC_FALSE;
   PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
@@ -77,82 +95,115 @@ std::int64_t PressureSolver::numberRows(ParticleSet &particles) {
   return m_global_rows;
 }
 
-void PressureSolver::assemble(const ParticleSet &particles, const NeighborRows &wide) {
-  throwOnPetscError(assembleMatrix(particles, wide), "PressureSolver: assembling the PPE matrix");
+void PressureSolver::assemble(const ParticleSet &particles, const NeighborList &lists) {
+  throwOnPetscError(assembleMatrix(particles, lists), "PressureSolver: assembling the PPE matrix");
 }
 
-PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, const NeighborRows &wide) {
+void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &neighbors, const KernelWeight &weight,
+                              double scale, LocalRows &out) const {
+  // one pass over the rows: eq. (6)'s coefficient scale W(r) per pair, computed once; dummies
+  // are no unknowns (their share is on the right-hand side), surface neighbours (P = 0) add to
+  // the diagonal only, and pairs in the lists' skin beyond re (W = 0) are no entries
   const auto &kind = particles.kind();
   const auto &surface = particles.surface();
   const auto &row_of = particles.ppeRow();
   const auto &x = particles.position();
+  const double re2 = weight.re * weight.re;
   const std::int64_t row_end = m_row_start + m_local_rows;
-  auto couples = [&](std::size_t j) { return kind[j] != ParticleKind::Dummy && !surface[j]; };
-  PetscFunctionBeginUser;
-
-  // exact preallocation: diagonal plus one entry per coupled neighbour
-  std::vector<PetscInt> d_nnz(m_local_rows, 1), o_nnz(m_local_rows, 0);
+  out.offset.assign(1, 0);
+  out.columns.clear();
+  out.values.clear();
+  out.diagonal_count.assign(m_local_rows, 1);
+  out.off_diagonal_count.assign(m_local_rows, 0);
   for (std::int64_t r = 0; r < m_local_rows; ++r) {
     const std::size_t i = m_row_particle[r];
-    if (surface[i]) continue;
-    for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
-      const std::size_t j = wide.index[k];
-      if (!couples(j)) continue;
-      (row_of[j] >= m_row_start && row_of[j] < row_end ? d_nnz[r] : o_nnz[r]) += 1;
-    }
-  }
-  PetscCall(MatDestroy(&m_matrix));
-  PetscCall(MatCreate(m_comm.raw(), &m_matrix));
-  PetscCall(MatSetSizes(m_matrix, m_local_rows, m_local_rows, m_global_rows, m_global_rows));
-  PetscCall(MatSetType(m_matrix, MATAIJ));
-  PetscCall(MatSeqAIJSetPreallocation(m_matrix, 0, d_nnz.data()));
-  PetscCall(MatMPIAIJSetPreallocation(m_matrix, 0, d_nnz.data(), 0, o_nnz.data()));
-  PetscCall(MatSetOption(m_matrix, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
-
-  std::vector<PetscInt> cols, sorted_cols;
-  std::vector<PetscScalar> vals, sorted_vals;
-  std::vector<std::size_t> order;
-  for (std::int64_t r = 0; r < m_local_rows; ++r) {
-    const std::size_t i = m_row_particle[r];
-    const PetscInt row = static_cast<PetscInt>(m_row_start + r);
-    cols.assign(1, row);
-    vals.assign(1, 0.0);
-    if (surface[i]) {
-      vals[0] = m_identity_scale;
-    } else {
-      for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
-        const std::size_t j = wide.index[k];
+    const std::size_t diagonal = out.values.size();
+    out.columns.push_back(static_cast<PetscInt>(m_row_start + r));
+    out.values.push_back(surface[i] ? m_identity_scale : 0.0);
+    if (!surface[i])
+      for (std::int64_t k = neighbors.begin(i); k < neighbors.end(i); ++k) {
+        const std::size_t j = neighbors.index[k];
         if (kind[j] == ParticleKind::Dummy) continue;
-        const double a = m_operators.laplacianCoefficient(norm(x[j] - x[i]));
-        vals[0] += a;
+        const double r2 = norm2(x[j] - x[i]);
+        if (r2 >= re2) continue;
+        const double a = scale * weight(std::sqrt(r2));
+        out.values[diagonal] += a;
         if (surface[j]) continue;
-        cols.push_back(static_cast<PetscInt>(row_of[j]));
-        vals.push_back(-a);
+        out.columns.push_back(static_cast<PetscInt>(row_of[j]));
+        out.values.push_back(-a);
+        (row_of[j] >= m_row_start && row_of[j] < row_end ? out.diagonal_count[r] : out.off_diagonal_count[r]) += 1;
       }
-    }
-    // columns in ascending order: PETSc then appends each entry instead of shifting the row
-    order.resize(cols.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cols[a] < cols[b]; });
-    sorted_cols.resize(cols.size());
-    sorted_vals.resize(cols.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      sorted_cols[k] = cols[order[k]];
-      sorted_vals[k] = vals[order[k]];
-    }
-    PetscCall(MatSetValues(m_matrix, 1, &row, static_cast<PetscInt>(sorted_cols.size()), sorted_cols.data(),
-                           sorted_vals.data(), INSERT_VALUES));
+    out.offset.push_back(static_cast<std::int64_t>(out.values.size()));
   }
-  PetscCall(MatAssemblyBegin(m_matrix, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(m_matrix, MAT_FINAL_ASSEMBLY));
+}
+
+PetscErrorCode PressureSolver::createMatrix(LocalRows &rows, Mat &matrix) {
+  PetscFunctionBeginUser;
+  PetscCall(MatDestroy(&matrix));
+  PetscCall(MatCreate(m_comm.raw(), &matrix));
+  PetscCall(MatSetSizes(matrix, m_local_rows, m_local_rows, m_global_rows, m_global_rows));
+  const bool hypre = m_matrix_type == MATHYPRE;
+  PetscCall(MatSetType(matrix, m_matrix_type.c_str()));
+  if (hypre) {
+    // straight into hypre's IJ format: PCHYPRE then takes the matrix as it is (no MatConvert)
+    PetscCall(MatHYPRESetPreallocation(matrix, 0, rows.diagonal_count.data(), 0, rows.off_diagonal_count.data()));
+  } else {
+    PetscCall(MatSeqAIJSetPreallocation(matrix, 0, rows.diagonal_count.data()));
+    PetscCall(MatMPIAIJSetPreallocation(matrix, 0, rows.diagonal_count.data(), 0, rows.off_diagonal_count.data()));
+    PetscCall(MatSetOption(matrix, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  }
+  for (std::int64_t r = 0; r < m_local_rows; ++r) {
+    const PetscInt row = static_cast<PetscInt>(m_row_start + r);
+    PetscInt *columns = rows.columns.data() + rows.offset[r];
+    PetscScalar *values = rows.values.data() + rows.offset[r];
+    const PetscInt count = static_cast<PetscInt>(rows.offset[r + 1] - rows.offset[r]);
+    if (!hypre) sortRow(columns, values, count); // AIJ inserts sorted columns without shifting
+    PetscCall(MatSetValues(matrix, 1, &row, count, columns, values, INSERT_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 
-PressureSolveReport PressureSolver::solve(ParticleSet &particles, const NeighborRows &wide,
+PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, const NeighborList &lists) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(m_assembly_event, 0, 0, 0, 0));
+  emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_rows);
+  PetscCall(createMatrix(m_rows, m_matrix));
+  if (m_amg_narrow) {
+    emitRows(particles, lists.narrow, m_narrow_laplacian.laplacianWeight(),
+             m_narrow_laplacian.laplacianScale(), m_rows);
+    PetscCall(createMatrix(m_rows, m_preconditioning_matrix));
+  }
+  PetscCall(PetscLogEventEnd(m_assembly_event, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+void PressureSolver::sortRow(PetscInt *columns, PetscScalar *values, PetscInt count) {
+  m_order.resize(static_cast<std::size_t>(count));
+  std::iota(m_order.begin(), m_order.end(), 0);
+  std::sort(m_order.begin(), m_order.end(), [&](PetscInt a, PetscInt b) { return columns[a] < columns[b]; });
+  m_sorted_columns.assign(columns, columns + count);
+  m_sorted_values.assign(values, values + count);
+  for (PetscInt k = 0; k < count; ++k) {
+    columns[k] = m_sorted_columns[m_order[k]];
+    values[k] = m_sorted_values[m_order[k]];
+  }
+}
+
+PressureSolveReport PressureSolver::solve(ParticleSet &particles, const NeighborList &lists,
                                           const std::vector<double> &rhs) {
-  assemble(particles, wide);
+  // migration changed the row distribution somewhere: every rank decides together (collective)
+  const bool relayout = m_comm.any(m_vector_rows != m_local_rows);
+  // the AMG hierarchy of an earlier step preconditions this step's matrix for up to
+  // -ppe_setup_every solves (same rows, nearly the same couplings); 1 = set up every solve
+  const bool reuse = !relayout && m_solves_since_setup > 0 && m_solves_since_setup < m_setup_every;
+  m_solves_since_setup = reuse ? m_solves_since_setup + 1 : 1;
+  // a new setup: the KSP lets go of the old operator and hierarchy before the new matrix is built
+  if (!reuse && m_matrix) throwOnPetscError(KSPReset(m_ksp), "PressureSolver: releasing the last operator");
+  assemble(particles, lists);
   PressureSolveReport report;
-  throwOnPetscError(solveSystem(particles, rhs, report), "PressureSolver: solving the PPE");
+  throwOnPetscError(solveSystem(particles, rhs, relayout, reuse, report), "PressureSolver: solving the PPE");
   if (!report.converged())
     throw SimulationError("pressure solve did not converge: " + report.reason_name + " after " +
                           std::to_string(report.iterations) + " iterations (residual " +
@@ -160,22 +211,18 @@ PressureSolveReport PressureSolver::solve(ParticleSet &particles, const Neighbor
   return report;
 }
 
-PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::vector<double> &rhs,
-                                           PressureSolveReport &report) {
+PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout,
+                                           bool reuse, PressureSolveReport &report) {
   PetscScalar *b = nullptr, *p = nullptr;
   KSPConvergedReason reason;
   PetscInt iterations = 0;
   PetscReal residual = 0;
   PetscFunctionBeginUser;
-  PetscInt local = -1;
-  if (m_rhs) PetscCall(VecGetLocalSize(m_rhs, &local));
-  // migration changed the row distribution somewhere: every rank resets together (collective)
-  const bool relayout = m_comm.any(local != m_local_rows);
   if (relayout) {
-    if (m_rhs) PetscCall(KSPReset(m_ksp));
     PetscCall(VecDestroy(&m_rhs));
     PetscCall(VecDestroy(&m_solution));
     PetscCall(MatCreateVecs(m_matrix, &m_solution, &m_rhs));
+    m_vector_rows = m_local_rows;
   }
   auto &pressure = particles.pressure();
   PetscCall(VecGetArray(m_rhs, &b));
@@ -188,12 +235,8 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscCall(VecRestoreArray(m_rhs, &b));
   PetscCall(VecRestoreArray(m_solution, &p));
 
-  // the AMG hierarchy of an earlier step preconditions this step's matrix for up to
-  // -ppe_setup_every solves (same rows, nearly the same couplings); 1 = set up every solve
-  const bool reuse = !relayout && m_solves_since_setup > 0 && m_solves_since_setup < m_setup_every;
-  m_solves_since_setup = reuse ? m_solves_since_setup + 1 : 1;
   PetscCall(KSPSetReusePreconditioner(m_ksp, reuse ? PETSC_TRUE : PETSC_FALSE));
-  PetscCall(KSPSetOperators(m_ksp, m_matrix, m_matrix));
+  PetscCall(KSPSetOperators(m_ksp, m_matrix, m_amg_narrow ? m_preconditioning_matrix : m_matrix));
   PetscCall(KSPSolve(m_ksp, m_rhs, m_solution));
   PetscCall(KSPGetConvergedReason(m_ksp, &reason));
   PetscCall(KSPGetIterationNumber(m_ksp, &iterations));

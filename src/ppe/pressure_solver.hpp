@@ -49,26 +49,50 @@ public:
   /// Assembles the matrix for the particles' current positions and surface flags (owned and
   /// ghost), solves with right-hand side `rhs` (eq. 8, one entry per owned particle) and writes
   /// the owned pressures. Throws SimulationError if the solver does not converge.
-  PressureSolveReport solve(ParticleSet &particles, const NeighborRows &wide, const std::vector<double> &rhs);
+  PressureSolveReport solve(ParticleSet &particles, const NeighborList &lists, const std::vector<double> &rhs);
 
   /// The assembled matrix of the last solve (for tests); nullptr before the first.
   Mat matrix() const { return m_matrix; }
   /// Assembles without solving (tests).
-  void assemble(const ParticleSet &particles, const NeighborRows &wide);
+  void assemble(const ParticleSet &particles, const NeighborList &lists);
 
 private:
   PetscErrorCode createSolver();
-  PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborRows &wide);
-  PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, PressureSolveReport &report);
+  /// This rank's rows of a matrix in compressed-row form, with their diagonal- and
+  /// off-diagonal-block counts for preallocation.
+  struct LocalRows {
+    std::vector<std::int64_t> offset;
+    std::vector<PetscInt> columns;
+    std::vector<PetscScalar> values;
+    std::vector<PetscInt> diagonal_count, off_diagonal_count;
+  };
+  /// The local rows of eq. (6) with coefficient scale W(r) over `neighbors`.
+  void emitRows(const ParticleSet &particles, const NeighborRows &neighbors, const KernelWeight &weight, double scale,
+                LocalRows &out) const;
+  PetscErrorCode createMatrix(LocalRows &rows, Mat &matrix);
+  void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
+  PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
+  PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,
+                             PressureSolveReport &report);
 
   Communicator m_comm;
   const MpsOperators &m_operators;
+  /// eq. (6) at the gradient radius: the operator BoomerAMG is built on with -ppe_amg_stencil narrow
+  MpsOperators m_narrow_laplacian;
+  bool m_amg_narrow = false;
+  Mat m_preconditioning_matrix = nullptr;
+  LocalRows m_rows; ///< work space of the assembly
   double m_identity_scale;
   KSP m_ksp = nullptr;
   Mat m_matrix = nullptr;
   Vec m_rhs = nullptr, m_solution = nullptr;
   std::int64_t m_row_start = 0, m_local_rows = 0, m_global_rows = 0;
   std::vector<std::int32_t> m_row_particle; ///< local row -> particle index
+  std::int64_t m_vector_rows = -1;          ///< local size of m_rhs and m_solution
+  std::string m_matrix_type;                ///< -ppe_mat_type: hypre (default) or aij
+  PetscLogEvent m_assembly_event = 0;
+  std::vector<PetscInt> m_order, m_sorted_columns; ///< sortRow's work space
+  std::vector<PetscScalar> m_sorted_values;
   int m_setup_every = 1;         ///< -ppe_setup_every: preconditioner set up every so many solves
   int m_solves_since_setup = 0;
 };

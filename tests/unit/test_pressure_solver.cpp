@@ -31,17 +31,20 @@ TEST_CASE("the PPE matrix is symmetric with a positive diagonal", "[ppe]") {
   const std::int64_t rows = solver.numberRows(tank.particles);
   CHECK(rows == static_cast<std::int64_t>(tank.particles.countOwned(ParticleKind::Fluid) +
                                           tank.particles.countOwned(ParticleKind::Wall)));
-  solver.assemble(tank.particles, tank.list.wide);
+  solver.assemble(tank.particles, tank.list);
+  Mat aij; // the solver assembles hypre's format, which has no symmetry check
+  REQUIRE(MatConvert(solver.matrix(), MATAIJ, MAT_INITIAL_MATRIX, &aij) == 0);
   PetscBool symmetric = PETSC_FALSE;
-  REQUIRE(MatIsSymmetric(solver.matrix(), 1e-10, &symmetric) == 0);
+  REQUIRE(MatIsSymmetric(aij, 1e-10, &symmetric) == 0);
   CHECK(symmetric == PETSC_TRUE);
   Vec diagonal;
-  REQUIRE(MatCreateVecs(solver.matrix(), &diagonal, nullptr) == 0);
-  REQUIRE(MatGetDiagonal(solver.matrix(), diagonal) == 0);
+  REQUIRE(MatCreateVecs(aij, &diagonal, nullptr) == 0);
+  REQUIRE(MatGetDiagonal(aij, diagonal) == 0);
   PetscReal smallest = 0;
   REQUIRE(VecMin(diagonal, nullptr, &smallest) == 0);
   CHECK(smallest > 0);
   VecDestroy(&diagonal);
+  MatDestroy(&aij);
 }
 
 TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface layer", "[ppe]") {
@@ -55,7 +58,7 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   for (std::size_t i = 0; i < rhs.size(); ++i)
     if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
       rhs[i] = -tank.ops.dummyLaplacian(tank.particles.position(), tank.particles.kind(), tank.list.wide, i, hydrostatic);
-  solver.solve(tank.particles, tank.list.wide, rhs);
+  solver.solve(tank.particles, tank.list, rhs);
   // P = 0 is imposed on the top layer, l0/2 below the water line d. The MPS Laplacian
   // (re = 4.01 l0) is truncated below that layer, which shifts the whole profile by a fraction
   // of one particle's head (+0.3 to +0.6 rho g l0 here, as if the water line were that much higher); the
@@ -74,4 +77,40 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
                                                                        << " to " << low_max);
   CHECK(worst < 0.7);
   CHECK(low_max - low_min < 0.15);
+}
+
+TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "[ppe]") {
+  // -ppe_amg_stencil narrow changes the preconditioner only: the pressures agree to the solver's
+  // tolerance with those of AMG on the matrix itself
+  StillTank tank;
+  const Communicator comm(PETSC_COMM_WORLD);
+  const Vec3 hydrostatic{0, 0, -1000 * 9.81};
+  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
+  for (std::size_t i = 0; i < rhs.size(); ++i)
+    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
+      rhs[i] = -tank.ops.dummyLaplacian(tank.particles.position(), tank.particles.kind(), tank.list.wide, i, hydrostatic);
+  auto solveWith = [&](const char *stencil) {
+    REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_amg_stencil", stencil) == 0);
+    REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_ksp_rtol", "1e-10") == 0);
+    PressureSolver solver(comm, tank.ops);
+    solver.numberRows(tank.particles);
+    const PressureSolveReport report = solver.solve(tank.particles, tank.list, rhs);
+    REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_amg_stencil") == 0);
+    REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_ksp_rtol") == 0);
+    std::vector<double> p = tank.particles.pressure();
+    std::fill(tank.particles.pressure().begin(), tank.particles.pressure().end(), 0.0); // same initial guess
+    return std::make_pair(p, report.iterations);
+  };
+  const auto [wide, wide_iterations] = solveWith("wide");
+  const auto [narrow, narrow_iterations] = solveWith("narrow");
+  double largest = 0, difference = 0;
+  for (std::size_t i = 0; i < wide.size(); ++i) {
+    largest = std::max(largest, std::abs(wide[i]));
+    difference = std::max(difference, std::abs(wide[i] - narrow[i]));
+  }
+  INFO("iterations: wide " << wide_iterations << ", narrow " << narrow_iterations << "; largest |P| " << largest
+                           << " Pa, largest difference " << difference << " Pa");
+  CHECK(largest > 100);                // the test solves something
+  CHECK(difference < 1e-6 * largest);  // one solution
+  CHECK(narrow_iterations > wide_iterations); // a different preconditioner really ran
 }
