@@ -21,16 +21,16 @@ Debian's /usr/bin/python3 with numpy, matplotlib and PyYAML (scripts/install-dep
 """
 import argparse
 import csv
-import json
 import math
 import os
 import sys
 
 import numpy as np
 import yaml
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from validate import excitation_omega, natural_frequency, period_peaks, read_resolved  # noqa: E402
+from mpslosh_py import plots
+from mpslosh_py.metrics import period_peaks
+from mpslosh_py.readers import excitation_omega, probe_table, read_resolved, read_summary
+from mpslosh_py.theory import natural_frequency
 
 
 def excited_side_and_depth(tank, fluid, motion):
@@ -69,11 +69,9 @@ def make(args):
 
 def task_row(task_dir, option, value, probe):
     config = read_resolved(os.path.join(task_dir, "case_resolved.yaml"))
-    with open(os.path.join(task_dir, "summary.json")) as f:
-        summary = json.load(f)
-    data = np.genfromtxt(os.path.join(task_dir, "probes.csv"), delimiter=",", names=True)
-    names = data.dtype.names
-    name = probe or names[1]
+    summary = read_summary(task_dir)
+    data = probe_table(task_dir)
+    name = probe or list(data)[1]
     t, p = data["time"], data[name]
     omega = excitation_omega(config)
     omega_1 = omega_1_of(config)
@@ -118,20 +116,10 @@ def collect(args):
               f"{r['periods']} periods, mean peak {r['peak_mean_pa']:.1f} Pa, max {r['peak_max_pa']:.1f} Pa, "
               f"t = {r['simulated_time_s']:g} s, completed {r['completed']}")
     if rows:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(6, 4))
-        x = [r["omega_ratio"] for r in rows]
-        ax.plot(x, [r["peak_mean_pa"] for r in rows], "o-", label="mean peak per period")
-        ax.plot(x, [r["peak_max_pa"] for r in rows], "s--", label="largest peak")
-        ax.set_xlabel("omega / omega_1")
-        ax.set_ylabel(f"pressure at {rows[0]['probe']} (Pa)")
-        ax.set_title(f"response curve: {len(rows)} runs, {os.path.basename(os.path.abspath(args.sweep_dir))}")
-        ax.grid(True, alpha=0.3)
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(os.path.join(args.sweep_dir, "response.png"), dpi=120)
+        plots.response_curve([r["omega_ratio"] for r in rows], [r["peak_mean_pa"] for r in rows],
+                             [r["peak_max_pa"] for r in rows], rows[0]["probe"],
+                             f"response curve: {len(rows)} runs, {os.path.basename(os.path.abspath(args.sweep_dir))}",
+                             os.path.join(args.sweep_dir, "response.png"))
     print(f"sweep.py: {len(rows)} of {len(tasks)} tasks in {out_csv}, peaks.csv" + (", response.png" if rows else ""))
     for d in missing:
         print(f"sweep.py: no output in {d}")

@@ -33,259 +33,21 @@ import json
 import math
 import os
 
-import matplotlib
+import numpy as np
+from mpslosh_py import plots
+from mpslosh_py.metrics import (best_lag, envelope_rms_difference, fit_harmonics, peak_summary, period_peaks,
+                                rms_difference, running_mean, upward_crossing_period)
+from mpslosh_py.readers import excitation_omega, read_run
+from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_REFERENCE_DIR = os.environ.get("MPSLOSH_VALIDATION_DIR", "/work/shared/validation")
 SPHERIC_IMPACTS = [(2.375, 3683.0), (4.067, 3890.0), (5.672, 2663.0), (7.303, 7148.0)]
 SPHERIC_PERIOD = 1.6366  # s, steady cycles of the measured roll angle (reference README)
-BIN = 0.005  # s, averaging bin of the RMS difference
-
-
-# ---------------------------------------------------------------- reading a run
-
-def parse_scalar(text):
-    text = text.strip()
-    try:
-        return float(text)
-    except ValueError:
-        return {"true": True, "false": False}.get(text, text)
-
-
-def split_top(text):
-    """Splits 'a: 1, b: [1, 2], c: x' at the commas outside brackets."""
-    parts, depth, start = [], 0, 0
-    for i, ch in enumerate(text):
-        depth += ch in "[{"
-        depth -= ch in "]}"
-        if ch == "," and depth == 0:
-            parts.append(text[start:i])
-            start = i + 1
-    parts.append(text[start:])
-    return [p.strip() for p in parts if p.strip()]
-
-
-def parse_value(text):
-    text = text.strip()
-    if text.startswith("{"):
-        out = {}
-        for item in split_top(text[1:-1]):
-            key, _, value = item.partition(":")
-            out[key.strip()] = parse_value(value)
-        return out
-    if text.startswith("["):
-        return [parse_value(v) for v in split_top(text[1:-1])]
-    return parse_scalar(text)
-
-
-def read_resolved(path):
-    """Reads case_resolved.yaml as mpslosh writes it (block maps two deep, flow maps and lists)."""
-    root, section = {}, None
-    with open(path) as f:
-        for line in f:
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            indented = line.startswith(" ")
-            key, _, value = line.strip().partition(":")
-            target = root[section] if indented and section is not None else root
-            if not indented and not value.strip():
-                root[key] = {}
-                section = key
-            else:
-                target[key] = parse_value(value)
-                if not indented:
-                    section = None
-    return root
-
-
-def read_run(run):
-    data = np.genfromtxt(os.path.join(run, "probes.csv"), delimiter=",", names=True)
-    with open(os.path.join(run, "summary.json")) as f:
-        summary = json.load(f)
-    config = read_resolved(os.path.join(run, "case_resolved.yaml"))
-    return data, summary, config
-
-
-def excitation_omega(config):
-    """The forcing frequency: the omega of the harmonic DOFs (the first with an amplitude), or None."""
-    for dof in ["surge", "sway", "heave", "roll", "pitch", "yaw"]:
-        m = config.get("motion", {}).get(dof)
-        if isinstance(m, dict) and m.get("amplitude", 0) != 0:
-            return m["omega"]
-    return None
-
-
-# ---------------------------------------------------------------- linear theory
-
-def natural_frequency(n, length, depth, g=9.81):
-    """omega_n of the n-th sloshing mode along the length: omega_n^2 = g k_n tanh(k_n h), k_n = n pi / L."""
-    k = n * math.pi / length
-    return math.sqrt(g * k * math.tanh(k * depth))
-
-
-def linear_surge(t, x, z, amplitude, omega, length, depth, g=9.81, rho=1000.0, from_rest=True, modes=101):
-    """Linear potential-flow response of a rectangular tank to surge X(t) = A sin(omega t)
-    (Faltinsen & Timokha, Sloshing, 2009, ch. 5: modal solution), in the tank frame with x from the
-    left wall and z above the bottom. Returns (elevation above still water at x, dynamic pressure at
-    (x, z)) as arrays over t. The relative potential is sum_n p_n(t) cos(k_n x) cosh(k_n z)/cosh(k_n h)
-    over odd n, with p_n'' + omega_n^2 p_n = c_n A omega^3 cos(omega t) and c_n = -4 L / (n pi)^2 the
-    cosine coefficients of x - L/2. Steady state: p_n = c_n A omega^3 cos(omega t) / (omega_n^2 - omega^2);
-    from rest (p_n = p_n' = 0 at t = 0, fluid moving with the tank) the free modes add -cos(omega_n t).
-    Then eta = -(p_t + a (x - L/2)) / g at z = h, p_dyn = -rho (p_t + a (x - L/2)), a = -A omega^2 sin(omega t)."""
-    t = np.asarray(t, dtype=float)
-    accel = -amplitude * omega**2 * np.sin(omega * t)
-    phi_t_surface = np.zeros_like(t)
-    phi_t_depth = np.zeros_like(t)
-    for n in range(1, 2 * modes, 2):
-        k = n * math.pi / length
-        wn = natural_frequency(n, length, depth, g)
-        c = -4.0 * length / (n * math.pi) ** 2
-        scale = c * amplitude * omega**3 / (wn**2 - omega**2)
-        rate = -omega * np.sin(omega * t)
-        if from_rest:
-            rate = rate + wn * np.sin(wn * t)
-        shape = math.cos(k * x)
-        phi_t_surface += scale * rate * shape
-        phi_t_depth += scale * rate * shape * math.cosh(k * z) / math.cosh(k * depth)
-    frame = accel * (x - 0.5 * length)
-    return -(phi_t_surface + frame) / g, -rho * (phi_t_depth + frame)
-
-
-def linear_surge_steady_amplitude(x, z, amplitude, omega, length, depth, g=9.81, rho=1000.0):
-    """Steady-state (elevation, dynamic pressure) at (x, z) as signed coefficients of sin(omega t)."""
-    t = np.array([0.5 * math.pi / omega])  # sin = 1, and the from-rest part is left out
-    eta, p = linear_surge(t, x, z, amplitude, omega, length, depth, g, rho, from_rest=False)
-    return float(eta[0]), float(p[0])
-
-
-# ---------------------------------------------------------------- signal metrics
-
-def period_peaks(t, y, period, start=0.0):
-    peaks = []
-    while start + period <= t[-1] + 1e-9:
-        m = (t >= start) & (t < start + period)
-        if m.any():
-            k = int(np.argmax(y[m]))
-            peaks.append({"window_s": [round(start, 4), round(start + period, 4)], "time_s": float(t[m][k]),
-                          "peak": float(y[m][k])})
-        start += period
-    return peaks
-
-
-def peak_summary(t, y, period):
-    peaks = period_peaks(t, y, period) if period else []
-    values = [p["peak"] for p in peaks]
-    return {"period_s": period, "peaks": peaks, "mean_of_peaks": float(np.mean(values)) if values else None,
-            "mean_of_peaks_after_first": float(np.mean(values[1:])) if len(values) > 1 else None}
-
-
-def bin_mean(t, y, t0, t1, width=BIN):
-    edges = np.arange(t0, t1 + 0.5 * width, width)
-    index = np.digitize(t, edges) - 1
-    ok = (index >= 0) & (index < len(edges) - 1)
-    sums = np.bincount(index[ok], weights=y[ok], minlength=len(edges) - 1)
-    counts = np.bincount(index[ok], minlength=len(edges) - 1)
-    centres = 0.5 * (edges[1:] + edges[:-1])
-    filled = counts > 0
-    return centres[filled], sums[filled] / counts[filled]
-
-
-def bin_max(t, y, t0, t1, width=BIN):
-    """Largest sample of each BIN-wide bin over [t0, t1]: the upper envelope of a min/max record."""
-    edges = np.arange(t0, t1 + 0.5 * width, width)
-    index = np.digitize(t, edges) - 1
-    ok = (index >= 0) & (index < len(edges) - 1)
-    out = np.full(len(edges) - 1, -np.inf)
-    np.maximum.at(out, index[ok], y[ok])
-    centres = 0.5 * (edges[1:] + edges[:-1])
-    filled = np.isfinite(out)
-    return centres[filled], out[filled]
-
-
-def envelope_rms_difference(t, y, t_ref, y_ref, t0, t1):
-    """RMS of (run - reference) upper envelopes: the largest sample of each 5 ms bin of both, on the
-    common bins; the SPHERIC file is such a min/max envelope, so this compares like with like."""
-    return rms_difference(t, y, t_ref, y_ref, t0, t1, binning=bin_max)
-
-
-def rms_difference(t, y, t_ref, y_ref, t0, t1, binning=None):
-    """RMS of (run - reference) over [t0, t1], both reduced into BIN-wide bins (means unless
-    `binning` says otherwise), on the common bins."""
-    binning = binning or bin_mean
-    a_t, a = binning(t, y, t0, t1)
-    b_t, b = binning(t_ref, y_ref, t0, t1)
-    common, ia, ib = np.intersect1d(np.round(a_t, 6), np.round(b_t, 6), return_indices=True)
-    if len(common) == 0:
-        return None
-    return float(np.sqrt(np.mean((a[ia] - b[ib]) ** 2)))
-
-
-def best_lag(t, y, t_ref, y_ref, t0, t1, max_lag):
-    """Lag (s) that maximises the correlation of run(t) and reference(t - lag) over [t0, t1]."""
-    grid = np.arange(t0, t1, BIN)
-    ref = np.interp(grid, t_ref, y_ref)
-    ref = ref - ref.mean()
-    best, best_corr = 0.0, -np.inf
-    for lag in np.arange(-max_lag, max_lag + 0.5 * BIN, BIN):
-        run = np.interp(grid + lag, t, y)
-        run = run - run.mean()
-        corr = float(np.dot(run, ref) / (np.linalg.norm(run) * np.linalg.norm(ref) + 1e-300))
-        if corr > best_corr:
-            best, best_corr = float(lag), corr
-    return {"lag_s": round(best, 4), "correlation": round(best_corr, 4)}
-
-
-def fit_harmonics(t, y, omegas):
-    """Least squares y = c + sum_k (a_k sin(w_k t) + b_k cos(w_k t)); amplitude and phase of each w_k
-    (y_k = amplitude sin(w_k t + phase), phase in degrees)."""
-    columns = [np.ones_like(t)]
-    for w in omegas:
-        columns += [np.sin(w * t), np.cos(w * t)]
-    coef, *_ = np.linalg.lstsq(np.column_stack(columns), y, rcond=None)
-    out = {"mean": float(coef[0])}
-    for k, w in enumerate(omegas):
-        a, b = coef[1 + 2 * k], coef[2 + 2 * k]
-        out[f"omega_{w:.4f}"] = {"amplitude": float(math.hypot(a, b)), "phase_deg": float(math.degrees(math.atan2(b, a)))}
-    return out
-
-
-SMOOTHING_S = 0.2
+SMOOTHING_S = 0.2  # s, the running mean of the free decay's crossings
 HYSTERESIS = 0.1  # of the largest excursion: a free-decay crossing must swing beyond 10 % of it
 
 
-def running_mean(t, y, width):
-    """Centred running mean over width seconds; NaN in the half window at each end."""
-    w = max(3, int(round(width / (t[1] - t[0]))) | 1)
-    out = np.full(len(y), np.nan)
-    out[w // 2:len(y) - w // 2] = np.convolve(y, np.ones(w) / w, mode="valid")
-    return out
-
-
-def upward_crossing_period(t, y, hysteresis=0.0):
-    """Mean spacing of the upward zero crossings of y - mean(y) (linear interpolation); crossing times.
-
-    With hysteresis h > 0 (a fraction of max |y - mean|) a crossing counts only when y was below -h
-    before it and rises above +h after it, with no dip below -h between: the last upward crossing
-    of such a swing is taken, so noise around zero adds none.
-    """
-    y = y - np.mean(y)
-    h = hysteresis * float(np.max(np.abs(y))) if len(y) else 0.0
-    times, armed, crossing = [], h == 0.0, None
-    for i in range(len(y) - 1):
-        if y[i] < -h:
-            armed, crossing = True, None
-        if y[i] < 0 <= y[i + 1]:
-            crossing = t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
-        risen = y[i + 1] > h if h > 0 else y[i + 1] >= 0
-        if armed and crossing is not None and risen:
-            times.append(float(crossing))
-            armed, crossing = h == 0.0, None
-    return (float(np.mean(np.diff(times))) if len(times) > 1 else None), times
-
+# ---------------------------------------------------------------- reference comparison
 
 def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):
     out = {"window_s": [t0, t1], "rms_difference": rms_difference(t, y, t_ref, y_ref, t0, t1),
@@ -354,7 +116,7 @@ def linear(data, config, ref_dir):
     w1 = natural_frequency(1, length, depth, g)
     t = data["time"]
     signals = []
-    for name in data.dtype.names:
+    for name in data:
         if name.startswith("gauge_"):
             x = config["gauges"][name[len("gauge_"):-2]][0]
             signals.append((name, data[name] - depth, x, depth, "elevation above still water (m)", 0.0))
@@ -394,7 +156,7 @@ def free_decay(data, config, ref_dir, settle=0.8):
     t = data["time"]
     metrics, curves = {"theory": {"omega_1": w1, "period_s": 2 * math.pi / w1, "fit_from_s": settle}}, []
     m = t >= settle
-    for name in data.dtype.names:
+    for name in data:
         if name == "time":
             continue
         y = data[name] - (depth if name.startswith("gauge_") else 0.0)
@@ -425,7 +187,7 @@ def generic(data, config, ref_dir):
     period = 2 * math.pi / omega if omega else None
     metrics, curves = {}, []
     depth = config["fluid"]["box"][5]
-    for name in data.dtype.names:
+    for name in data:
         if name == "time":
             continue
         gauge = name.startswith("gauge_")
@@ -444,8 +206,8 @@ def compare_runs(data, other_dir, config):
     omega = excitation_omega(config)
     period = 2 * math.pi / omega if omega else 1.0
     out = {}
-    for name in data.dtype.names:
-        if name == "time" or name not in other.dtype.names:
+    for name in data:
+        if name == "time" or name not in other:
             continue
         mine, theirs = peak_summary(data["time"], data[name], period), peak_summary(other["time"], other[name], period)
         key = "mean_of_peaks_after_first" if mine["mean_of_peaks_after_first"] else "mean_of_peaks"
@@ -458,23 +220,6 @@ def compare_runs(data, other_dir, config):
 
 
 # ---------------------------------------------------------------- output
-
-def plot(curves, title, png):
-    fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves)), dpi=110, squeeze=False)
-    for ax, (name, label, t, y, reference) in zip(axes[:, 0], curves):
-        if reference is not None:
-            ax.plot(reference[0], reference[1], lw=0.8, color="black", alpha=0.7, label=reference[2])
-        ax.plot(t, y, lw=0.8, color="tab:blue", label=f"mpslosh {name}")
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel(label)
-        ax.set_xlim(0, t[-1])
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper left", fontsize=8)
-    axes[0, 0].set_title(title)
-    fig.tight_layout()
-    fig.savefig(png)
-    plt.close(fig)
-
 
 def headline(value):
     """The metrics without the per-period lists, for the terminal."""
@@ -510,7 +255,7 @@ def main():
     png = args.png or os.path.join(args.run, "validation.png")
     out = args.json or os.path.join(args.run, "validation.json")
     ranks = summary["ranks"]
-    plot(curves, f"{summary['case']} (l0 = {summary['spacing']:.4g} m, {ranks} rank{'s' if ranks > 1 else ''})", png)
+    plots.time_histories(curves, f"{summary['case']} (l0 = {summary['spacing']:.4g} m, {ranks} rank{'s' if ranks > 1 else ''})", png)
     with open(out, "w") as f:
         json.dump(result, f, indent=1)
     print(json.dumps(headline(result), indent=1))

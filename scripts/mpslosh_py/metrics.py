@@ -1,0 +1,188 @@
+"""Signal metrics of probe and gauge histories: t and y are numpy arrays of equal length, t
+increasing (seconds)."""
+import math
+
+import numpy as np
+
+BIN = 0.005  # s, the averaging bin of the RMS differences and the step of the lag search
+
+
+# ---------------------------------------------------------------- peaks per period
+
+def period_maxima(t, y, period, start=0.0):
+    """(window start, time, value) of the largest sample of every complete window
+    [start + k period, start + (k + 1) period); windows without samples are left out."""
+    maxima = []
+    while start + period <= t[-1] + 1e-9:
+        m = (t >= start) & (t < start + period)
+        if m.any():
+            k = int(np.argmax(y[m]))
+            maxima.append((start, t[m][k], y[m][k]))
+        start += period
+    return maxima
+
+
+def period_peaks(t, y, period, start=0.0):
+    """period_maxima as {"window_s" (rounded to 0.1 ms), "time_s", "peak"}, for JSON."""
+    return [{"window_s": [round(s, 4), round(s + period, 4)], "time_s": float(at), "peak": float(value)}
+            for s, at, value in period_maxima(t, y, period, start)]
+
+
+def peak_summary(t, y, period):
+    """period_peaks with their mean, and their mean without the first period (the start-up)."""
+    peaks = period_peaks(t, y, period) if period else []
+    values = [p["peak"] for p in peaks]
+    return {"period_s": period, "peaks": peaks, "mean_of_peaks": float(np.mean(values)) if values else None,
+            "mean_of_peaks_after_first": float(np.mean(values[1:])) if len(values) > 1 else None}
+
+
+def mean_period_peak(t, y, period):
+    """Mean of the period peaks after the first period; NaN without any."""
+    peaks = [value for _, _, value in period_maxima(t, y, period)[1:]]
+    return float(np.mean(peaks)) if peaks else float("nan")
+
+
+# ---------------------------------------------------------------- running means, envelopes, extrema
+
+def window_samples(t, seconds, minimum):
+    """How many samples of the (uniform) time series t span `seconds`, at least `minimum`."""
+    return max(minimum, int(round(seconds / (t[1] - t[0]))))
+
+
+def moving_average(y, samples):
+    """Mean over `samples` neighbouring samples, the ends padded with zeros (np.convolve "same")."""
+    return np.convolve(y, np.ones(samples) / samples, mode="same")
+
+
+def running_mean(t, y, width):
+    """Centred running mean over width seconds (an odd number of samples, at least 3); NaN in the
+    half window at each end."""
+    w = window_samples(t, width, 3) | 1
+    out = np.full(len(y), np.nan)
+    out[w // 2:len(y) - w // 2] = np.convolve(y, np.ones(w) / w, mode="valid")
+    return out
+
+
+def mean_half_range(t, y, period, smoothing=0.05):
+    """Half the peak-to-peak range of each window [k period, (k + 1) period), k >= 1, of the
+    moving average over `smoothing` seconds (so that particle noise does not set the extremes),
+    averaged over the windows that end `smoothing` before the record; NaN without any."""
+    smooth = moving_average(y, window_samples(t, smoothing, 1))
+    amps, k = [], 1
+    while (k + 1) * period <= t[-1] - smoothing:
+        m = (t >= k * period) & (t < (k + 1) * period)
+        amps.append(0.5 * (smooth[m].max() - smooth[m].min()))
+        k += 1
+    return float(np.mean(amps)) if amps else float("nan")
+
+
+def high_frequency_rms(t, y, start, smoothing=0.1):
+    """RMS of y minus its moving average over `smoothing` seconds, over [start, end - smoothing]:
+    the signal's roughness."""
+    smooth = moving_average(y, window_samples(t, smoothing, 1))
+    m = (t >= start) & (t <= t[-1] - smoothing)
+    return float(np.sqrt(np.mean((y[m] - smooth[m]) ** 2)))
+
+
+def local_extrema(t, smooth, samples, pick):
+    """Times and values of the samples of `smooth` that are the `pick` (np.max or np.min) of the
+    samples // 2 samples on either side, at least `samples` from either end."""
+    times = [t[i] for i in range(samples, len(smooth) - samples)
+             if smooth[i] == pick(smooth[i - samples // 2:i + samples // 2 + 1])]
+    values = [float(smooth[np.searchsorted(t, x)]) for x in times]
+    return times, values
+
+
+def upward_crossing_period(t, y, hysteresis=0.0):
+    """Mean spacing of the upward zero crossings of y - mean(y) (linear interpolation); crossing times.
+
+    With hysteresis h > 0 (a fraction of max |y - mean|) a crossing counts only when y was below -h
+    before it and rises above +h after it, with no dip below -h between: the last upward crossing
+    of such a swing is taken, so noise around zero adds none.
+    """
+    y = y - np.mean(y)
+    h = hysteresis * float(np.max(np.abs(y))) if len(y) else 0.0
+    times, armed, crossing = [], h == 0.0, None
+    for i in range(len(y) - 1):
+        if y[i] < -h:
+            armed, crossing = True, None
+        if y[i] < 0 <= y[i + 1]:
+            crossing = t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
+        risen = y[i + 1] > h if h > 0 else y[i + 1] >= 0
+        if armed and crossing is not None and risen:
+            times.append(float(crossing))
+            armed, crossing = h == 0.0, None
+    return (float(np.mean(np.diff(times))) if len(times) > 1 else None), times
+
+
+# ---------------------------------------------------------------- against a reference
+
+def bin_mean(t, y, t0, t1, width=BIN):
+    """Mean of each width-wide bin over [t0, t1]: (bin centres, means) of the bins with samples."""
+    edges = np.arange(t0, t1 + 0.5 * width, width)
+    index = np.digitize(t, edges) - 1
+    ok = (index >= 0) & (index < len(edges) - 1)
+    sums = np.bincount(index[ok], weights=y[ok], minlength=len(edges) - 1)
+    counts = np.bincount(index[ok], minlength=len(edges) - 1)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    filled = counts > 0
+    return centres[filled], sums[filled] / counts[filled]
+
+
+def bin_max(t, y, t0, t1, width=BIN):
+    """Largest sample of each width-wide bin over [t0, t1]: the upper envelope of a min/max record."""
+    edges = np.arange(t0, t1 + 0.5 * width, width)
+    index = np.digitize(t, edges) - 1
+    ok = (index >= 0) & (index < len(edges) - 1)
+    out = np.full(len(edges) - 1, -np.inf)
+    np.maximum.at(out, index[ok], y[ok])
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    filled = np.isfinite(out)
+    return centres[filled], out[filled]
+
+
+def rms_difference(t, y, t_ref, y_ref, t0, t1, binning=None):
+    """RMS of (run - reference) over [t0, t1], both reduced into BIN-wide bins (means unless
+    `binning` says otherwise), on the common bins; None without any."""
+    binning = binning or bin_mean
+    a_t, a = binning(t, y, t0, t1)
+    b_t, b = binning(t_ref, y_ref, t0, t1)
+    common, ia, ib = np.intersect1d(np.round(a_t, 6), np.round(b_t, 6), return_indices=True)
+    if len(common) == 0:
+        return None
+    return float(np.sqrt(np.mean((a[ia] - b[ib]) ** 2)))
+
+
+def envelope_rms_difference(t, y, t_ref, y_ref, t0, t1):
+    """RMS of (run - reference) upper envelopes: the largest sample of each 5 ms bin of both, on the
+    common bins; the SPHERIC file is such a min/max envelope, so this compares like with like."""
+    return rms_difference(t, y, t_ref, y_ref, t0, t1, binning=bin_max)
+
+
+def best_lag(t, y, t_ref, y_ref, t0, t1, max_lag):
+    """Lag (s) that maximises the correlation of run(t) and reference(t - lag) over [t0, t1]."""
+    grid = np.arange(t0, t1, BIN)
+    ref = np.interp(grid, t_ref, y_ref)
+    ref = ref - ref.mean()
+    best, best_corr = 0.0, -np.inf
+    for lag in np.arange(-max_lag, max_lag + 0.5 * BIN, BIN):
+        run = np.interp(grid + lag, t, y)
+        run = run - run.mean()
+        corr = float(np.dot(run, ref) / (np.linalg.norm(run) * np.linalg.norm(ref) + 1e-300))
+        if corr > best_corr:
+            best, best_corr = float(lag), corr
+    return {"lag_s": round(best, 4), "correlation": round(best_corr, 4)}
+
+
+def fit_harmonics(t, y, omegas):
+    """Least squares y = c + sum_k (a_k sin(w_k t) + b_k cos(w_k t)); amplitude and phase of each w_k
+    (y_k = amplitude sin(w_k t + phase), phase in degrees)."""
+    columns = [np.ones_like(t)]
+    for w in omegas:
+        columns += [np.sin(w * t), np.cos(w * t)]
+    coef, *_ = np.linalg.lstsq(np.column_stack(columns), y, rcond=None)
+    out = {"mean": float(coef[0])}
+    for k, w in enumerate(omegas):
+        a, b = coef[1 + 2 * k], coef[2 + 2 * k]
+        out[f"omega_{w:.4f}"] = {"amplitude": float(math.hypot(a, b)), "phase_deg": float(math.degrees(math.atan2(b, a)))}
+    return out

@@ -1,0 +1,82 @@
+"""The figures of the scripts (matplotlib, Agg: files only, no display)."""
+import numpy as np
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def time_histories(curves, title, png):
+    """One panel per curve (name, y label, t, y, reference): the run's signal over time, with the
+    reference (t, y, label) behind it where there is one (validate.py)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves)), dpi=110, squeeze=False)
+    for ax, (name, label, t, y, reference) in zip(axes[:, 0], curves):
+        if reference is not None:
+            ax.plot(reference[0], reference[1], lw=0.8, color="black", alpha=0.7, label=reference[2])
+        ax.plot(t, y, lw=0.8, color="tab:blue", label=f"mpslosh {name}")
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel(label)
+        ax.set_xlim(0, t[-1])
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper left", fontsize=8)
+    axes[0, 0].set_title(title)
+    fig.tight_layout()
+    fig.savefig(png)
+    plt.close(fig)
+
+
+def probe_history(t, p, probe, maxima, title, png):
+    """A probe's pressure over time, with its period maxima (window start, time, value) marked
+    when given (plot_probes.py)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(9, 3.6), dpi=110)
+    ax.plot(t, p, lw=0.8, color="tab:blue", label=f"probe {probe}")
+    if maxima is not None:
+        ax.plot([m[1] for m in maxima], [m[2] for m in maxima], "v", color="tab:red", ms=5, label="period peak")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("pressure (Pa)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png)
+    plt.close(fig)
+
+
+def stacked_runs(panels, title, png):
+    """One panel per run (t, p, heading) on one time and pressure axis (plot_runs.py)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 1.9 * len(panels)), sharex=True, sharey=True)
+    for ax, (t, p, heading) in zip(np.atleast_1d(axes), panels):
+        ax.plot(t, p, lw=0.7)
+        ax.set_title(heading, fontsize=9, loc="left")
+        ax.set_ylabel("P (Pa)")
+        ax.grid(alpha=0.3)
+    np.atleast_1d(axes)[-1].set_xlabel("time (s)")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def response_curve(omega_ratio, mean_peak, largest_peak, probe, title, png):
+    """Mean and largest period peak against omega / omega_1 (sweep.py collect)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(omega_ratio, mean_peak, "o-", label="mean peak per period")
+    ax.plot(omega_ratio, largest_peak, "s--", label="largest peak")
+    ax.set_xlabel("omega / omega_1")
+    ax.set_ylabel(f"pressure at {probe} (Pa)")
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+

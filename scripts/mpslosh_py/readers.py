@@ -1,0 +1,150 @@
+"""Reading what mpslosh writes into an output folder.
+
+Only the standard library at import: numpy and h5py are imported by the functions that return
+arrays or read HDF5, so that check_run.py, which ctest runs with any python3, can read probes.csv
+and summary.json.
+"""
+import csv
+import json
+import os
+
+
+def probes_path(run_or_file):
+    """probes.csv of a run folder, or the file itself."""
+    return os.path.join(run_or_file, "probes.csv") if os.path.isdir(run_or_file) else run_or_file
+
+
+def probe_columns(run_or_file):
+    """probes.csv (time, then one column per probe or gauge) as {header name: list of floats}, in
+    the file's column order."""
+    with open(probes_path(run_or_file), newline="") as f:
+        rows = csv.reader(f)
+        names = next(rows)
+        columns = {name: [] for name in names}
+        for row in rows:
+            for name, value in zip(names, row):
+                columns[name].append(float(value))
+    return columns
+
+
+def probe_table(run_or_file):
+    """probe_columns as numpy arrays."""
+    import numpy as np
+    return {name: np.array(values) for name, values in probe_columns(run_or_file).items()}
+
+
+def probe_matrix(run_or_file):
+    """probes.csv as one array of rows, the columns in the file's order (time first)."""
+    import numpy as np
+    columns = list(probe_columns(run_or_file).values())
+    return np.column_stack(columns) if columns[0] else np.empty((0, len(columns)))
+
+
+def read_summary(run):
+    """summary.json of a run folder as a dict."""
+    with open(os.path.join(run, "summary.json")) as f:
+        return json.load(f)
+
+
+# ---------------------------------------------------------------- case_resolved.yaml
+
+def parse_scalar(text):
+    text = text.strip()
+    try:
+        return float(text)
+    except ValueError:
+        return {"true": True, "false": False}.get(text, text)
+
+
+def split_top(text):
+    """Splits 'a: 1, b: [1, 2], c: x' at the commas outside brackets."""
+    parts, depth, start = [], 0, 0
+    for i, ch in enumerate(text):
+        depth += ch in "[{"
+        depth -= ch in "]}"
+        if ch == "," and depth == 0:
+            parts.append(text[start:i])
+            start = i + 1
+    parts.append(text[start:])
+    return [p.strip() for p in parts if p.strip()]
+
+
+def parse_value(text):
+    text = text.strip()
+    if text.startswith("{"):
+        out = {}
+        for item in split_top(text[1:-1]):
+            key, _, value = item.partition(":")
+            out[key.strip()] = parse_value(value)
+        return out
+    if text.startswith("["):
+        return [parse_value(v) for v in split_top(text[1:-1])]
+    return parse_scalar(text)
+
+
+def read_resolved(path):
+    """Reads case_resolved.yaml as mpslosh writes it (block maps two deep, flow maps and lists)."""
+    root, section = {}, None
+    with open(path) as f:
+        for line in f:
+            if not line.strip() or line.lstrip().startswith("#"):
+                continue
+            indented = line.startswith(" ")
+            key, _, value = line.strip().partition(":")
+            target = root[section] if indented and section is not None else root
+            if not indented and not value.strip():
+                root[key] = {}
+                section = key
+            else:
+                target[key] = parse_value(value)
+                if not indented:
+                    section = None
+    return root
+
+
+def excitation_omega(config):
+    """The forcing frequency: the omega of the harmonic DOFs (the first with an amplitude), or None."""
+    for dof in ["surge", "sway", "heave", "roll", "pitch", "yaw"]:
+        m = config.get("motion", {}).get(dof)
+        if isinstance(m, dict) and m.get("amplitude", 0) != 0:
+            return m["omega"]
+    return None
+
+
+def read_run(run):
+    """probes.csv (as numpy arrays), summary.json and case_resolved.yaml of a run folder."""
+    return probe_table(run), read_summary(run), read_resolved(os.path.join(run, "case_resolved.yaml"))
+
+
+# ---------------------------------------------------------------- fields and checkpoints (HDF5)
+
+def fields_index(run):
+    """fields_index.csv: one dict per field output (time, step, step_file, walls_file, ... as text)."""
+    with open(os.path.join(run, "fields_index.csv")) as f:
+        return list(csv.DictReader(f))
+
+
+def output_fields(run, row):
+    """One field output (a row of fields_index): fluid positions and pressures, wall positions
+    and pressures (None when not written), and the tank pose (rotation, translation, center);
+    all in the tank frame."""
+    import h5py
+    import numpy as np
+    with h5py.File(os.path.join(run, row["step_file"]), "r") as h5:
+        fluid = h5["/fluid/position"][:]
+        p_fluid = h5["/fluid/pressure"][:] if "/fluid/pressure" in h5 else np.zeros(len(fluid))
+        p_wall = h5["/wall/pressure"][:] if "/wall/pressure" in h5 else None
+        pose = {k: h5["/tank/" + k][:] for k in ("rotation", "translation", "center")}
+    with h5py.File(os.path.join(run, row["walls_file"]), "r") as h5:
+        wall = h5["/wall/position"][:]
+    return fluid, p_fluid, wall, p_wall, pose
+
+
+def checkpoint_particles(path):
+    """A checkpoint's particles (id, position, velocity, pressure, kind), sorted by global id."""
+    import h5py
+    import numpy as np
+    with h5py.File(path, "r") as f:
+        g = f["particles"]
+        order = np.argsort(g["id"][:])
+        return {k: g[k][:][order] for k in ("id", "position", "velocity", "pressure", "kind")}
