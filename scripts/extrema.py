@@ -9,24 +9,22 @@ time from each to the next of its kind (for a free decay: the natural period, cy
 Uses Debian's /usr/bin/python3 with numpy.
 """
 import argparse
-import os
 
 import numpy as np
+from mpslosh_py.metrics import local_extrema, moving_average, window_samples
+from mpslosh_py.readers import probe_table
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("run")
 ap.add_argument("column")
 ap.add_argument("--window", type=float, default=0.2)
 args = ap.parse_args()
-path = os.path.join(args.run, "probes.csv")
-names = open(path).readline().strip().split(",")
-data = np.loadtxt(path, delimiter=",", skiprows=1)
-t, y = data[:, 0], data[:, names.index(args.column)]
-w = max(3, int(round(args.window / (t[1] - t[0]))))
-s = np.convolve(y, np.ones(w) / w, mode="same")
+data = probe_table(args.run)
+t, y = data["time"], data[args.column]
+w = window_samples(t, args.window, 3)
+s = moving_average(y, w)
 for kind, pick in (("max", np.max), ("min", np.min)):
-    times = [t[i] for i in range(w, len(s) - w) if s[i] == pick(s[i - w // 2:i + w // 2 + 1])]
-    values = [float(s[np.searchsorted(t, x)]) for x in times]
+    times, values = local_extrema(t, s, w, pick)
     periods = np.diff(times)
     print(f"{kind}: " + ", ".join(f"{x:.3f} s ({v:.4g})" for x, v in zip(times, values)))
-    print(f"  periods: " + ", ".join(f"{p:.3f}" for p in periods) + " s")
+    print("  periods: " + ", ".join(f"{p:.3f}" for p in periods) + " s")

@@ -11,23 +11,9 @@ import argparse
 import math
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def period_peaks(t, p, period):
-    peaks = []
-    start = 0.0
-    while start + period <= t[-1] + 1e-9:
-        m = (t >= start) & (t < start + period)
-        if m.any():
-            k = np.argmax(p[m])
-            peaks.append((start, t[m][k], p[m][k]))
-        start += period
-    return peaks
+from mpslosh_py import plots
+from mpslosh_py.metrics import period_maxima
+from mpslosh_py.readers import probe_table
 
 
 def main():
@@ -38,25 +24,18 @@ def main():
     ap.add_argument("--png", default=None)
     ap.add_argument("--title", default=None)
     args = ap.parse_args()
-    data = np.genfromtxt(os.path.join(args.run, "probes.csv"), delimiter=",", names=True)
+    data = probe_table(args.run)
     t, p = data["time"], data[args.probe]
-    fig, ax = plt.subplots(figsize=(9, 3.6), dpi=110)
-    ax.plot(t, p, lw=0.8, color="tab:blue", label=f"probe {args.probe}")
+    maxima = None
     if args.omega:
         period = 2 * math.pi / args.omega
-        peaks = period_peaks(t, p, period)
-        ax.plot([pk[1] for pk in peaks], [pk[2] for pk in peaks], "v", color="tab:red", ms=5, label="period peak")
+        maxima = period_maxima(t, p, period)
         print(f"period {period:.4f} s; peaks per period:")
-        for start, tp, value in peaks:
+        for start, tp, value in maxima:
             print(f"  [{start:6.3f}, {start + period:6.3f}) s  peak {value:8.1f} Pa at t = {tp:.3f} s")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("pressure (Pa)")
-    ax.set_title(args.title or f"{os.path.basename(os.path.normpath(args.run))}: probe {args.probe}")
-    ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
-    fig.tight_layout()
     png = args.png or os.path.join(args.run, f"probe_{args.probe}.png")
-    fig.savefig(png)
+    title = args.title or f"{os.path.basename(os.path.normpath(args.run))}: probe {args.probe}"
+    plots.probe_history(t, p, args.probe, maxima, title, png)
     print(f"wrote {png}")
 
 

@@ -15,39 +15,9 @@ import argparse
 import math
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def mean_period_peak(t, p, period):
-    peaks, k = [], 1
-    while (k + 1) * period <= t[-1] + 1e-9:
-        m = (t >= k * period) & (t < (k + 1) * period)
-        peaks.append(p[m].max())
-        k += 1
-    return float(np.mean(peaks)) if peaks else float("nan")
-
-
-def amplitude(t, p, period):
-    w = max(1, int(round(0.05 / (t[1] - t[0]))))
-    smooth = np.convolve(p, np.ones(w) / w, mode="same")
-    amps, k = [], 1
-    while (k + 1) * period <= t[-1] - 0.05:
-        m = (t >= k * period) & (t < (k + 1) * period)
-        amps.append(0.5 * (smooth[m].max() - smooth[m].min()))
-        k += 1
-    return float(np.mean(amps)) if amps else float("nan")
-
-
-def high_frequency_rms(t, p, start):
-    """RMS of P minus its 0.1 s running mean over [start, end - 0.1 s]: the pressure's roughness."""
-    w = max(1, int(round(0.1 / (t[1] - t[0]))))
-    smooth = np.convolve(p, np.ones(w) / w, mode="same")
-    m = (t >= start) & (t <= t[-1] - 0.1)
-    return float(np.sqrt(np.mean((p[m] - smooth[m]) ** 2)))
+from mpslosh_py import plots
+from mpslosh_py.metrics import high_frequency_rms, mean_half_range, mean_period_peak
+from mpslosh_py.readers import probe_table
 
 
 def main():
@@ -61,30 +31,20 @@ def main():
                     help="use only t <= UNTIL s, so that runs of different lengths share one window")
     args = ap.parse_args()
     period = 2 * math.pi / args.omega
-    fig, axes = plt.subplots(len(args.runs), 1, figsize=(10, 1.9 * len(args.runs)), sharex=True, sharey=True)
-    first = None
-    for ax, run in zip(np.atleast_1d(axes), args.runs):
-        with open(os.path.join(run, "probes.csv")) as f:
-            names = f.readline().strip().split(",")
-        data = np.loadtxt(os.path.join(run, "probes.csv"), delimiter=",", skiprows=1)
+    first, panels = None, []
+    for run in args.runs:
+        data = probe_table(run)
+        t, p = data["time"], data[args.probe]
         if args.until is not None:
-            data = data[data[:, 0] <= args.until + 1e-9]
-        t, p = data[:, 0], data[:, names.index(args.probe)]
+            kept = t <= args.until + 1e-9
+            t, p = t[kept], p[kept]
         label = os.path.basename(os.path.normpath(run))
-        ax.plot(t, p, lw=0.7)
-        amp = amplitude(t, p, period)
+        peak, amp = mean_period_peak(t, p, period), mean_half_range(t, p, period)
         first = first or amp
-        print(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa "
+        print(f"{label}: mean period peak {peak:.0f} Pa, amplitude {amp:.0f} Pa "
               f"({amp / first:.2f} of the first run's), high-frequency RMS {high_frequency_rms(t, p, period):.1f} Pa")
-        ax.set_title(f"{label}: mean period peak {mean_period_peak(t, p, period):.0f} Pa, amplitude {amp:.0f} Pa",
-                     fontsize=9, loc="left")
-        ax.set_ylabel("P (Pa)")
-        ax.grid(alpha=0.3)
-    np.atleast_1d(axes)[-1].set_xlabel("time (s)")
-    if args.title:
-        fig.suptitle(args.title)
-    fig.tight_layout()
-    fig.savefig(args.png, dpi=110)
+        panels.append((t, p, f"{label}: mean period peak {peak:.0f} Pa, amplitude {amp:.0f} Pa"))
+    plots.stacked_runs(panels, args.title, args.png)
     print(f"plot_runs: wrote {args.png}")
 
 
