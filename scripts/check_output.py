@@ -31,6 +31,7 @@ import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
+from mpslosh_py.readers import checkpoint_particles, fields_index, output_fields, probe_matrix, read_summary
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
@@ -57,24 +58,12 @@ def latest_checkpoint(folder):
     return os.path.join(folder, "checkpoints", names[-1])
 
 
-def particle_state(path):
-    with h5py.File(path, "r") as f:
-        g = f["particles"]
-        order = np.argsort(g["id"][:])
-        return {k: g[k][:][order] for k in ("id", "position", "velocity", "pressure", "kind")}
-
-
-def probes(folder):
-    return np.loadtxt(os.path.join(folder, "probes.csv"), delimiter=",", skiprows=1, ndmin=2)
-
-
 def check_xdmf_file(folder):
     """Every HDF5 DataItem of fields.xmf exists with its dimensions and type."""
     checks = []
     root = ET.parse(os.path.join(folder, "fields.xmf")).getroot()  # raises on invalid XML
     steps = root.findall("./Domain/Grid/Grid")
-    with open(os.path.join(folder, "fields_index.csv")) as f:
-        index_rows = len(f.readlines()) - 1
+    index_rows = len(fields_index(folder))
     times = [float(s.find("Time").get("Value")) for s in steps]
     checks.append(("one XDMF time step per index line", len(steps) == index_rows > 0, f"{len(steps)} vs {index_rows}"))
     checks.append(("times increase", all(b > a for a, b in zip(times, times[1:])), str(times[:5])))
@@ -122,10 +111,9 @@ def check_paraview(args):
     checks.append(("pvpython reads fields.xmf", seen is not None, pv.stderr[-300:]))
     if seen is None:
         return checks
-    summary = json.load(open(os.path.join(args.out, "summary.json")))
-    last = [l.split(",") for l in open(os.path.join(args.out, "fields_index.csv")).read().splitlines()[1:]][-1]
-    with h5py.File(os.path.join(args.out, last[2]), "r") as h5:
-        p_fluid, p_wall = h5["/fluid/pressure"][:], h5["/wall/pressure"][:]
+    summary = read_summary(args.out)
+    last = fields_index(args.out)[-1]
+    _, p_fluid, _, _, _ = output_fields(args.out, last)
     fluid, wall = seen["leaves"][0], seen["leaves"][1]
     print(f"paraview: {seen['times']} times, last t = {seen['last_time']}; fluid {fluid['points']} points, "
           f"P in [{fluid['pressure_range'][0]:.3f}, {fluid['pressure_range'][1]:.3f}] Pa; wall {wall['points']} points; "
@@ -134,8 +122,8 @@ def check_paraview(args):
                    f"{fluid['points']} vs {summary['fluid_particles']}"))
     checks.append(("ParaView's wall points = wall_pressure_particles", wall["points"] == summary["wall_pressure_particles"],
                    f"{wall['points']} vs {summary['wall_pressure_particles']}"))
-    checks.append(("ParaView's last time = the last output", abs(seen["last_time"] - float(last[0])) < 1e-9,
-                   f"{seen['last_time']} vs {last[0]}"))
+    checks.append(("ParaView's last time = the last output", abs(seen["last_time"] - float(last["time"])) < 1e-9,
+                   f"{seen['last_time']} vs {last['time']}"))
     same = np.allclose(fluid["pressure_range"], [p_fluid.min(), p_fluid.max()], rtol=0, atol=1e-9)
     checks.append(("ParaView's fluid pressure range = the HDF5 data's", same, str(fluid["pressure_range"])))
     return checks
@@ -155,11 +143,11 @@ def check_restart(args):
     if not ok:
         return checks
     checks.append(("the restart says where it continues", "mpslosh: restart from" in r3.stdout, r3.stdout[:300]))
-    a, b, c = (particle_state(latest_checkpoint(d)) for d in (full, split, moved))
+    a, b, c = (checkpoint_particles(latest_checkpoint(d)) for d in (full, split, moved))
     differing = [k for k in a if not np.array_equal(a[k], b[k])]
     print(f"restart on {args.ranks} ranks: fields differing bitwise from the uninterrupted run: {differing or 'none'}")
     checks.append(("same ranks: final particle state bitwise equal", not differing, str(differing)))
-    pa, pb, pc = probes(full), probes(split), probes(moved)
+    pa, pb, pc = probe_matrix(full), probe_matrix(split), probe_matrix(moved)
     checks.append(("same ranks: probe history identical", pa.shape == pb.shape and np.array_equal(pa, pb),
                    f"{pa.shape} vs {pb.shape}"))
     tail = pa[pa[:, 0] > half + 1e-9]
@@ -168,7 +156,7 @@ def check_restart(args):
     print(f"restart {args.ranks} -> 1 rank: max probe difference {dp:.4f} Pa, max position difference {dx:.3e} m")
     checks.append((f"{args.ranks} -> 1 rank: probes within {args.tolerance_pa} Pa", dp <= args.tolerance_pa, f"{dp}"))
     checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
-    summary = json.load(open(os.path.join(split, "summary.json")))
+    summary = read_summary(split)
     checks.append(("the summary counts all steps", summary["steps"] == round(T / summary["dt"]), str(summary["steps"])))
     checks += older_checkpoint_refused(args, half_checkpoint)
     return checks
@@ -216,11 +204,11 @@ def check_signal(args):
     stdout = "".join(lines) + stdout
     checks = [("exit status 0 after SIGUSR1", proc.returncode == 0, stderr[-300:]),
               ("it says it wrote a checkpoint for SIGUSR1", "checkpoint (SIGUSR1)" in stdout, stdout[-300:])]
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    summary = read_summary(out)
     checks.append(("summary says not completed", summary.get("completed") is False, str(summary.get("completed"))))
     stopped_step = summary["steps"]
     resumed = run(args, ["-output_dir", out, "-time_end", str((stopped_step + 3) * summary["dt"]), "-restart", out])
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    summary = read_summary(out)
     print(f"signal: stopped at step {stopped_step}, resumed to step {summary['steps']}")
     checks.append(("the restart finishes the run", resumed.returncode == 0 and summary["completed"] is True, ""))
     # output.checkpoint_wall_minutes: at 1e-4 min (6 ms) every step is past the interval

@@ -22,12 +22,13 @@
 Exit status 0 when every check holds; the last line says "N passed, M failed".
 """
 import argparse
-import csv
 import json
 import os
 import statistics
 import subprocess
 import sys
+
+from mpslosh_py.readers import probe_columns, read_summary
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
@@ -44,9 +45,8 @@ def run(args, extra, timeout, force=True):
 
 
 def read_probe(path, name):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return [float(r["time"]) for r in rows], [float(r[name]) for r in rows]
+    columns = probe_columns(path)
+    return columns["time"], columns[name]
 
 
 def check_hydrostatic(args):
@@ -55,7 +55,7 @@ def check_hydrostatic(args):
     sys.stdout.write(result.stdout[-2000:])
     checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
     if result.returncode == 0:
-        summary = json.load(open(os.path.join(args.out, "summary.json")))
+        summary = read_summary(args.out)
         times, p = read_probe(os.path.join(args.out, "probes.csv"), "P")
         t_end = times[-1]
         window = [v for t, v in zip(times, p) if t >= 0.5 * t_end]
@@ -257,19 +257,17 @@ def check_reference(args):
     checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
     if result.returncode != 0:
         return checks
-    with open(args.reference) as f:
-        reference = list(csv.DictReader(f))
-    with open(os.path.join(args.out, "probes.csv")) as f:
-        mine = list(csv.DictReader(f))
-    checks.append(("same sample count", len(mine) == len(reference), f"{len(mine)} vs {len(reference)}"))
+    reference, mine = probe_columns(args.reference), probe_columns(args.out)
+    rows, reference_rows = len(mine["time"]), len(reference["time"])
+    checks.append(("same sample count", rows == reference_rows, f"{rows} vs {reference_rows}"))
     worst, where = 0.0, ""
-    for a, b in zip(reference, mine):
-        for name in a:
+    for i in range(min(rows, reference_rows)):
+        for name in reference:
             if name == "time":
                 continue
-            d = abs(float(a[name]) - float(b[name]))
+            d = abs(reference[name][i] - mine[name][i])
             if d > worst:
-                worst, where = d, f"{name} at t = {a['time']} s"
+                worst, where = d, f"{name} at t = {reference['time'][i]:.6f} s"  # as mpslosh writes it
     tolerance = meta["tolerance_pa"]
     print(f"reference: largest difference {worst:.4f} Pa ({where or 'none'}), tolerance {tolerance} Pa, "
           f"reference from commit {meta['commit']}")

@@ -41,6 +41,7 @@ import os
 import sys
 
 import yaml
+from mpslosh_py.readers import read_summary
 
 # ------------------------------------------------------------------ the lattice, as in src/motion
 
@@ -273,8 +274,7 @@ def report(o, args):
 
 
 def read_run(run):
-    with open(os.path.join(run, "summary.json")) as f:
-        s = json.load(f)
+    s = read_summary(run)
     work = s["fluid_particles"] + 0.5 * s["wall_pressure_particles"]
     total = s["fluid_particles"] + s["wall_particles"]
     us = s["wall_time_s"] * 1e6 / max(1, s["steps"]) / work * s["ranks"]  # rank-us per work unit and step

@@ -13,34 +13,13 @@ pressure history (scripts/plot_probes.py). Writes OUTPUT_DIR/fields.png unless -
 Uses Debian's /usr/bin/python3 with python3-h5py, python3-numpy and python3-matplotlib.
 """
 import argparse
-import csv
 import os
 import subprocess
 import sys
 
-import h5py
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-
-def outputs(run):
-    with open(os.path.join(run, "fields_index.csv")) as f:
-        return list(csv.DictReader(f))
-
-
-def load(run, row):
-    """Fluid and wall positions and pressures (tank frame), and the tank pose."""
-    with h5py.File(os.path.join(run, row["step_file"]), "r") as h5:
-        fluid = h5["/fluid/position"][:]
-        p_fluid = h5["/fluid/pressure"][:] if "/fluid/pressure" in h5 else np.zeros(len(fluid))
-        p_wall = h5["/wall/pressure"][:] if "/wall/pressure" in h5 else None
-        pose = {k: h5["/tank/" + k][:] for k in ("rotation", "translation", "center")}
-    with h5py.File(os.path.join(run, row["walls_file"]), "r") as h5:
-        wall = h5["/wall/position"][:]
-    return fluid, p_fluid, wall, p_wall, pose
+import numpy as np
+from mpslosh_py import plots
+from mpslosh_py.readers import fields_index, output_fields
 
 
 def to_earth(points, pose):
@@ -72,11 +51,11 @@ def main():
     ap.add_argument("--probe-png", default=None)
     ap.add_argument("--omega", type=float, default=None)
     args = ap.parse_args()
-    rows = outputs(args.run)
+    rows = fields_index(args.run)
     if not rows:
         sys.exit(f"plot_fields: {args.run}/fields_index.csv lists no outputs (was output.every 0?)")
     chosen = choose(rows, args.times)
-    data = [load(args.run, r) for r in chosen]
+    data = [output_fields(args.run, r) for r in chosen]
     # colour scale to the 99.5th percentile: a single impact spike would otherwise darken the rest
     p_max = float(np.percentile(np.concatenate([d[1] for d in data]), 99.5)) or 1.0
     wall_all = data[0][2]
@@ -86,6 +65,7 @@ def main():
     # the same axes limits in every panel, so that the tank's motion shows in the earth frame
     boxes = [to_earth(corners, d[4]) if args.earth else corners for d in data]
     lo, hi = np.min([b.min(axis=0) for b in boxes], axis=0), np.max([b.max(axis=0) for b in boxes], axis=0)
+    plt = plots.pyplot()
     fig = plt.figure(figsize=(4.2 * len(chosen), 4.4))
     for k, (row, (fluid, p, wall, p_wall, pose)) in enumerate(zip(chosen, data)):
         ax = fig.add_subplot(1, len(chosen), k + 1, projection="3d")
