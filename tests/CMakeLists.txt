@@ -1,5 +1,6 @@
 # Tests: unit (serial Catch2), mpi (Catch2 under mpirun -np 2), regression (the executable on
-# small cases, checked against analytic or stored values). Labels: unit, mpi, regression.
+# small cases, checked against analytic or stored values), python (scripts/mpslosh_py, also
+# labelled unit). Labels: unit, mpi, regression, python.
 find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
@@ -14,3 +15,4 @@ add_subdirectory(unit)
 add_subdirectory(mpi)
 add_subdirectory(regression)
 add_subdirectory(slurm)
+add_subdirectory(python)

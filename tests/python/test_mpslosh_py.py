@@ -1,0 +1,336 @@
+#!/usr/bin/python3
+"""Checks of scripts/mpslosh_py (readers, metrics, theory, plots) on small synthetic inputs with
+analytic answers (ctest python-mpslosh-py).
+
+usage: /usr/bin/python3 tests/python/test_mpslosh_py.py [NAME ...]   (NAME: test functions to run)
+
+Debian's python3 with numpy, h5py and matplotlib. Prints "ok NAME" or "FAIL NAME: why" per test;
+the last line says "N passed, M failed"; exit status 1 if any failed.
+"""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import traceback
+
+import numpy as np
+
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
+sys.path.insert(0, SCRIPTS)
+from mpslosh_py import metrics, plots, readers, theory  # noqa: E402
+
+TMP = tempfile.mkdtemp(prefix="mpslosh_py_test_")
+
+
+def write(name, text):
+    path = os.path.join(TMP, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def near(a, b, tolerance):
+    return abs(a - b) <= tolerance
+
+
+# ---------------------------------------------------------------- readers
+
+def probes_csv(folder, times, columns):
+    """A probes.csv as mpslosh writes it (%.6f) into TMP/folder."""
+    lines = ["time," + ",".join(columns)]
+    for k, t in enumerate(times):
+        lines.append(f"{t:.6f}," + ",".join(f"{values[k]:.6f}" for values in columns.values()))
+    return write(os.path.join(folder, "probes.csv"), "\n".join(lines) + "\n")
+
+
+def test_probe_columns_keep_names_order_and_values():
+    path = probes_csv("run_a", [0.002, 0.004, 0.006], {"Sensor1": [1.5, -2.25, 3.0], "gauge_left_m": [0.6, 0.61, 0.59]})
+    for where in (path, os.path.dirname(path)):  # the file or its run folder
+        c = readers.probe_columns(where)
+        assert list(c) == ["time", "Sensor1", "gauge_left_m"], list(c)
+        assert c["time"] == [0.002, 0.004, 0.006] and c["Sensor1"] == [1.5, -2.25, 3.0], c
+    table = readers.probe_table(path)
+    assert isinstance(table["gauge_left_m"], np.ndarray) and table["gauge_left_m"][1] == 0.61
+    matrix = readers.probe_matrix(path)
+    assert matrix.shape == (3, 3) and matrix[2, 0] == 0.006 and matrix[1, 1] == -2.25, matrix
+
+
+def test_probe_matrix_of_a_header_only_file():
+    path = write("run_empty/probes.csv", "time,P\n")
+    assert readers.probe_matrix(path).shape == (0, 2)
+    assert readers.probe_columns(path) == {"time": [], "P": []}
+
+
+def test_readers_import_without_numpy():
+    # check_run.py reads probes.csv with a python3 that may have no numpy (ctest's Python3_EXECUTABLE)
+    code = ("import sys; sys.path.insert(0, sys.argv[1]); from mpslosh_py import readers; "
+            "readers.probe_columns(sys.argv[2]); readers.read_summary(sys.argv[3]); "
+            "print(sorted(m for m in ('numpy', 'h5py', 'matplotlib') if m in sys.modules))")
+    path = probes_csv("run_b", [0.1], {"P": [1.0]})
+    write("run_b/summary.json", '{"case": "x"}')
+    out = subprocess.run([sys.executable, "-c", code, SCRIPTS, path, os.path.dirname(path)],
+                         capture_output=True, text=True, check=True).stdout.strip()
+    assert out == "[]", out
+
+
+def test_read_resolved_and_excitation_omega():
+    path = write("resolved.yaml",
+                 "# x\ntank: {length: 0.8, width: 0.35, height: 0.5}\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
+                 "motion:\n  center: [0.4, 0.175, 0.25]\n  surge: {amplitude: 0, omega: 1, phase: 0}\n"
+                 "  sway: {amplitude: 0.01, omega: 3.772, phase: 0}\n"
+                 "gauges:\n  wall: [0, 0.175]\nrestart: false\noutput: {dir: out/x, every: 0}\n")
+    c = readers.read_resolved(path)
+    assert c["tank"]["length"] == 0.8 and c["fluid"]["box"][5] == 0.25, c
+    assert c["motion"]["sway"]["omega"] == 3.772 and c["gauges"]["wall"] == [0.0, 0.175], c
+    assert c["restart"] is False and c["output"]["dir"] == "out/x", c
+    assert readers.excitation_omega(c) == 3.772  # surge has no amplitude: the first DOF with one
+    assert readers.excitation_omega({"motion": {"file": "m.csv"}}) is None
+
+
+def test_read_run():
+    probes_csv("run_c", [0.5, 1.0], {"P": [10.0, 20.0]})
+    write("run_c/summary.json", '{"case": "free_decay_coarse", "spacing": 0.025}')
+    write("run_c/case_resolved.yaml", "gravity: 9.81\n")
+    data, summary, config = readers.read_run(os.path.join(TMP, "run_c"))
+    assert list(data) == ["time", "P"] and data["P"][1] == 20.0
+    assert summary["spacing"] == 0.025 and config["gravity"] == 9.81
+
+
+def test_fields_and_checkpoint():
+    import h5py
+    run = os.path.join(TMP, "run_d")
+    os.makedirs(os.path.join(run, "fields"))
+    write("run_d/fields_index.csv", "time,step,step_file,walls_file\n0,0,fields/s0.h5,fields/w0.h5\n"
+          "0.05,25,fields/s1.h5,fields/w0.h5\n")
+    with h5py.File(os.path.join(run, "fields/s1.h5"), "w") as h5:
+        h5["/fluid/position"] = np.arange(6.0).reshape(2, 3)
+        h5["/fluid/pressure"] = np.array([1.0, 2.0])
+        for k, v in (("rotation", np.eye(3).ravel()), ("translation", np.zeros(3)), ("center", np.ones(3))):
+            h5["/tank/" + k] = v
+    with h5py.File(os.path.join(run, "fields/w0.h5"), "w") as h5:
+        h5["/wall/position"] = np.zeros((4, 3))
+    rows = readers.fields_index(run)
+    assert [r["time"] for r in rows] == ["0", "0.05"] and rows[1]["step_file"] == "fields/s1.h5", rows
+    fluid, p_fluid, wall, p_wall, pose = readers.output_fields(run, rows[1])
+    assert fluid.shape == (2, 3) and list(p_fluid) == [1.0, 2.0] and wall.shape == (4, 3) and p_wall is None
+    assert list(pose["center"]) == [1.0, 1.0, 1.0]
+    checkpoint = os.path.join(run, "checkpoint.h5")
+    with h5py.File(checkpoint, "w") as h5:
+        h5["/particles/id"] = np.array([7, 3, 5])
+        h5["/particles/pressure"] = np.array([70.0, 30.0, 50.0])
+        for k in ("position", "velocity"):
+            h5["/particles/" + k] = np.arange(9.0).reshape(3, 3)
+        h5["/particles/kind"] = np.array([0, 1, 0], dtype=np.uint8)
+    state = readers.checkpoint_particles(checkpoint)
+    assert list(state["id"]) == [3, 5, 7] and list(state["pressure"]) == [30.0, 50.0, 70.0], state  # by id
+    assert list(state["position"][0]) == [3.0, 4.0, 5.0]
+
+
+# ---------------------------------------------------------------- metrics: peaks and envelopes
+
+def test_period_peaks_of_a_sine():
+    # y = (1 + 0.1 k) sin(2 pi t / T) in period k: the peak at T/4 of every period (a sample), its height known
+    T, dt = 1.2, 0.001
+    t = np.arange(0, 5.3, dt)
+    y = (1 + 0.1 * np.floor(t / T)) * np.sin(2 * math.pi * t / T)
+    peaks = metrics.period_peaks(t, y, T)
+    assert len(peaks) == 4, peaks  # complete periods in 5.3 s
+    for k, p in enumerate(peaks):
+        assert near(p["time_s"], k * T + T / 4, dt), p
+        assert near(p["peak"], 1 + 0.1 * k, 1e-6), p
+        assert p["window_s"] == [round(k * T, 4), round((k + 1) * T, 4)], p
+    starts = [m[0] for m in metrics.period_maxima(t, y, T, start=0.3)]
+    assert np.allclose(starts, [0.3, 1.5, 2.7, 3.9], atol=1e-12), starts
+    s = metrics.peak_summary(t, y, T)
+    assert near(s["mean_of_peaks"], 1.15, 1e-6) and near(s["mean_of_peaks_after_first"], 1.2, 1e-6), s
+    assert near(metrics.mean_period_peak(t, y, T), 1.2, 1e-6)
+    assert metrics.peak_summary(t, y, None)["mean_of_peaks"] is None
+    assert math.isnan(metrics.mean_period_peak(t[:1000], y[:1000], T))  # no period after the first
+
+
+def test_mean_half_range_and_high_frequency_rms():
+    T, dt = 1.4, 0.002
+    t = np.arange(0, 8, dt)
+    slow = 300 * np.sin(2 * math.pi * t / T)
+    # a 0.05 s moving average attenuates a sine by sinc(pi 0.05 / T)
+    x = math.pi * 0.05 / T
+    assert near(metrics.mean_half_range(t, slow, T), 300 * math.sin(x) / x, 1.0), metrics.mean_half_range(t, slow, T)
+    assert metrics.high_frequency_rms(t, slow, T) < 3  # 1 % of the amplitude: what a 0.1 s mean leaves
+    rough = slow + 20 * np.where(np.arange(len(t)) % 2 == 0, 1.0, -1.0)  # +-20 at every other sample
+    assert near(metrics.high_frequency_rms(t, rough, T), 20, 0.5), metrics.high_frequency_rms(t, rough, T)
+    assert near(metrics.mean_half_range(t, rough, T), metrics.mean_half_range(t, slow, T), 1.0)
+    start_up = np.where(t < T, 2.0, 1.0) * slow  # the first period is left out
+    assert near(metrics.mean_half_range(t, start_up, T), metrics.mean_half_range(t, slow, T), 1e-9)
+
+
+def test_running_means():
+    t = np.arange(0, 1, 0.01)
+    assert metrics.window_samples(t, 0.2, 3) == 20 and metrics.window_samples(t, 0.001, 3) == 3
+    line = 2.0 * t + 1.0
+    smooth = metrics.running_mean(t, line, 0.2)  # 21 samples
+    assert np.all(np.isnan(smooth[:10])) and np.all(np.isnan(smooth[-10:])) and not np.isnan(smooth[10:-10]).any()
+    assert np.allclose(smooth[10:-10], line[10:-10])  # a centred mean keeps a straight line
+    same = metrics.moving_average(np.ones(10), 3)
+    assert np.allclose(same, [2 / 3] + [1.0] * 8 + [2 / 3]), same  # zero-padded ends
+
+
+def test_local_extrema_of_a_sine():
+    T, dt = 0.8, 0.001
+    t = np.arange(0, 4, dt)
+    y = np.sin(2 * math.pi * t / T)
+    times, values = metrics.local_extrema(t, y, 200, np.max)
+    assert np.allclose(times, [T / 4 + k * T for k in range(5)], atol=dt), times
+    assert np.allclose(values, 1.0, atol=1e-5)
+    times, _ = metrics.local_extrema(t, y, 200, np.min)
+    assert np.allclose(times, [3 * T / 4 + k * T for k in range(4)], atol=dt), times
+
+
+def test_upward_crossings():
+    T = 1.166
+    t = np.linspace(0, 8 * T, 8001)  # whole periods: the mean is 0
+    period, crossings = metrics.upward_crossing_period(t, np.sin(2 * math.pi * (t - 0.3) / T))
+    assert near(period, T, 1e-4), period
+    assert np.allclose(crossings, [0.3 + k * T for k in range(8)], atol=1e-4), crossings
+
+
+def test_noisy_decay_period():
+    # a decaying oscillation of period 1.166 s buried in particle-like noise: the raw crossings are
+    # far too many; the 0.2 s running mean with 10 % hysteresis finds the period within 1 %
+    rng = np.random.default_rng(1)
+    t = np.arange(0, 6, 0.002)
+    y = 200 * np.exp(-0.7 * t / 1.166) * np.sin(2 * math.pi * t / 1.166) + rng.normal(0, 30, t.size)
+    raw, _ = metrics.upward_crossing_period(t, y)
+    assert raw < 0.5
+    smooth = metrics.running_mean(t, y, 0.2)
+    ok = np.isfinite(smooth)
+    period, crossings = metrics.upward_crossing_period(t[ok], smooth[ok], hysteresis=0.1)
+    assert near(period / 1.166, 1, 0.01), period
+    assert 3 <= len(crossings) <= 5
+
+
+# ---------------------------------------------------------------- metrics: against a reference
+
+def test_fit_harmonics_recovers_amplitude_and_phase():
+    t = np.linspace(0, 10, 5001)
+    y = 2.0 + 0.5 * np.sin(3.0 * t + 0.3) + 0.2 * np.sin(5.0 * t - 2.0)
+    fit = metrics.fit_harmonics(t, y, [3.0, 5.0])
+    assert near(fit["mean"], 2.0, 1e-9)
+    assert near(fit["omega_3.0000"]["amplitude"], 0.5, 1e-9), fit
+    assert near(fit["omega_3.0000"]["phase_deg"], math.degrees(0.3), 1e-6), fit
+    assert near(fit["omega_5.0000"]["amplitude"], 0.2, 1e-9), fit
+    assert near(fit["omega_5.0000"]["phase_deg"], math.degrees(-2.0), 1e-6), fit
+
+
+def test_binned_rms_differences():
+    t = np.arange(0, 1, 0.001)
+    y = np.sin(7 * t)
+    assert near(metrics.rms_difference(t, y + 3.0, t, y, 0.1, 0.9), 3.0, 1e-12)
+    # a reference on another grid: the same curve, bins of the same 5 ms, differences of the bin means only
+    t_ref = np.arange(0, 1, 0.0025)
+    assert metrics.rms_difference(t, y, t_ref, np.sin(7 * t_ref), 0.1, 0.9) < 0.005
+    assert metrics.rms_difference(t, y, t + 5.0, y, 0.1, 0.9) is None  # no common bin
+    centres, means = metrics.bin_mean(t, 2 * t, 0.0, 0.1)
+    assert len(centres) == 20 and np.allclose(means, 2 * (centres - 0.0005)), means  # mean of samples 0..4 ms
+    # upper envelope: min/max pairs in each bin; the envelope RMS sees only the maxima
+    t_pair = np.repeat(np.arange(0.0005, 1, 0.005), 2)
+    y_pair = np.tile([-1.0, 1.0], len(t_pair) // 2)
+    _, top = metrics.bin_max(t_pair, y_pair, 0.0, 1.0)
+    assert np.all(top == 1.0)
+    assert near(metrics.envelope_rms_difference(t_pair, y_pair + 0.5, t_pair, y_pair, 0.0, 1.0), 0.5, 1e-12)
+
+
+def test_best_lag():
+    t = np.linspace(0, 10, 5001)
+    lag = metrics.best_lag(t, np.sin(3.0 * (t - 0.1)), t, np.sin(3.0 * t), 1.0, 9.0, 0.5)
+    assert near(lag["lag_s"], 0.1, 0.006) and lag["correlation"] > 0.99, lag
+    lag = metrics.best_lag(t, np.sin(3.0 * (t + 0.2)), t, np.sin(3.0 * t), 1.0, 9.0, 0.5)
+    assert near(lag["lag_s"], -0.2, 0.006), lag
+
+
+# ---------------------------------------------------------------- linear theory
+
+def test_natural_frequency():
+    # the values the validation README quotes
+    assert near(theory.natural_frequency(1, 0.8, 0.25), 5.389, 1e-3)
+    assert near(theory.natural_frequency(1, 0.9, 0.093), 3.2775, 1e-3)
+    assert near(theory.natural_frequency(1, 1.73, 0.6), 3.767, 1e-3)
+
+
+def test_quasi_static_limit():
+    # omega << omega_1: the surface tilts with the inertial force f = -X'' = A omega^2 sin(omega t)
+    # (towards +x): at the left wall eta = -(f / g) L / 2 and the dynamic pressure is -rho f L / 2
+    A, w, L, h = 0.01, 0.05, 0.8, 0.25
+    eta, p = theory.linear_surge_steady_amplitude(0.0, 0.1, A, w, L, h)
+    assert near(eta / (-A * w * w / 9.81 * L / 2), 1, 1e-3)
+    assert near(p / (-1000 * A * w * w * L / 2), 1, 1e-3)
+    eta_mid, _ = theory.linear_surge_steady_amplitude(0.4, 0.1, A, w, L, h)
+    assert abs(eta_mid) < 1e-9  # the node of the odd modes
+
+
+def test_surface_pressure_is_rho_g_eta_and_start_from_rest():
+    A, w, L, h = 0.01, 3.772, 0.8, 0.25
+    t = np.linspace(0, 3, 301)
+    eta, p_surface = theory.linear_surge(t, 0.0, h, A, w, L, h)
+    assert np.max(np.abs(p_surface - 1000 * 9.81 * eta)) < 1e-9
+    assert abs(eta[0]) < 1e-12  # at rest at t = 0
+    # steady amplitude at the wall for 0.7 omega_1: 10.4 mm, as cases/surge_linear_small.yaml states
+    eta_s, p_s = theory.linear_surge_steady_amplitude(0.0, 0.0575, A, w, L, h)
+    assert near(eta_s, -0.0104, 2e-4) and near(p_s, -87, 2)  # in antiphase with X = A sin(omega t)
+
+
+def test_start_from_rest_adds_the_free_modes():
+    # from rest minus steady state: each odd mode n at omega_n, at the wall (x = 0) of elevation
+    # amplitude |c_n| A omega^3 omega_n / ((omega_n^2 - omega^2) g), c_n = -4 L / (n pi)^2
+    A, w, L, h, g = 0.01, 3.772, 0.8, 0.25, 9.81
+    t = np.linspace(0, 20, 20001)
+    free = theory.linear_surge(t, 0.0, h, A, w, L, h)[0] - theory.linear_surge(t, 0.0, h, A, w, L, h, from_rest=False)[0]
+    w1, w3 = theory.natural_frequency(1, L, h), theory.natural_frequency(3, L, h)
+    fit = metrics.fit_harmonics(t, free, [w1, w3])
+    for n, wn in ((1, w1), (3, w3)):
+        expected = 4 * L / (n * math.pi) ** 2 * A * w**3 * wn / ((wn**2 - w**2) * g)
+        assert near(fit[f"omega_{wn:.4f}"]["amplitude"] / expected, 1, 2e-3), (n, fit, expected)
+        assert near(fit[f"omega_{wn:.4f}"]["phase_deg"], 0, 0.5), fit
+    # at rest the surface does not move: elevation of order t^2, the steady state's of order t
+    eta_rest = theory.linear_surge([1e-4], 0.0, h, A, w, L, h)[0][0]
+    eta_steady = theory.linear_surge([1e-4], 0.0, h, A, w, L, h, from_rest=False)[0][0]
+    assert abs(eta_rest) < 1e-2 * abs(eta_steady), (eta_rest, eta_steady)
+
+
+# ---------------------------------------------------------------- plots
+
+def test_plots_write_png_files():
+    t = np.linspace(0, 2, 201)
+    y = np.sin(3 * t)
+    written = []
+    for name, draw in (
+            ("histories", lambda png: plots.time_histories([("P", "pressure (Pa)", t, y, (t, 0.9 * y, "ref"))], "x", png)),
+            ("probe", lambda png: plots.probe_history(t, y, "P", metrics.period_maxima(t, y, 1.0), "x", png)),
+            ("runs", lambda png: plots.stacked_runs([(t, y, "a"), (t, -y, "b")], None, png)),
+            ("response", lambda png: plots.response_curve([0.9, 1.0], [1.0, 2.0], [1.5, 2.5], "P", "x", png))):
+        png = os.path.join(TMP, name + ".png")
+        draw(png)
+        with open(png, "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
+        written.append(name)
+    assert len(written) == 4
+
+
+def main(names):
+    tests = [(n, f) for n, f in globals().items() if n.startswith("test_") and callable(f) and (not names or n in names)]
+    failed = 0
+    for name, fn in tests:
+        try:
+            fn()
+            print(f"ok {name}")
+        except Exception:  # an assertion or an error: the test fails, the others still run
+            failed += 1
+            print(f"FAIL {name}: {traceback.format_exc().strip().splitlines()[-1]}")
+            traceback.print_exc()
+    print(f"{len(tests) - failed} passed, {failed} failed")
+    return 1 if failed or not tests else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
