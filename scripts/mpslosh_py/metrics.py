@@ -117,26 +117,29 @@ def upward_crossing_period(t, y, hysteresis=0.0):
 
 # ---------------------------------------------------------------- against a reference
 
-def bin_mean(t, y, t0, t1, width=BIN):
-    """Mean of each width-wide bin over [t0, t1]: (bin centres, means) of the bins with samples."""
+def bins(t, t0, t1, width):
+    """The width-wide bins over [t0, t1]: each sample's bin index, which samples fall in one, and
+    the bin centres."""
     edges = np.arange(t0, t1 + 0.5 * width, width)
     index = np.digitize(t, edges) - 1
-    ok = (index >= 0) & (index < len(edges) - 1)
-    sums = np.bincount(index[ok], weights=y[ok], minlength=len(edges) - 1)
-    counts = np.bincount(index[ok], minlength=len(edges) - 1)
-    centres = 0.5 * (edges[1:] + edges[:-1])
+    inside = (index >= 0) & (index < len(edges) - 1)
+    return index, inside, 0.5 * (edges[1:] + edges[:-1])
+
+
+def bin_mean(t, y, t0, t1, width=BIN):
+    """Mean of each width-wide bin over [t0, t1]: (bin centres, means) of the bins with samples."""
+    index, inside, centres = bins(t, t0, t1, width)
+    sums = np.bincount(index[inside], weights=y[inside], minlength=len(centres))
+    counts = np.bincount(index[inside], minlength=len(centres))
     filled = counts > 0
     return centres[filled], sums[filled] / counts[filled]
 
 
 def bin_max(t, y, t0, t1, width=BIN):
     """Largest sample of each width-wide bin over [t0, t1]: the upper envelope of a min/max record."""
-    edges = np.arange(t0, t1 + 0.5 * width, width)
-    index = np.digitize(t, edges) - 1
-    ok = (index >= 0) & (index < len(edges) - 1)
-    out = np.full(len(edges) - 1, -np.inf)
-    np.maximum.at(out, index[ok], y[ok])
-    centres = 0.5 * (edges[1:] + edges[:-1])
+    index, inside, centres = bins(t, t0, t1, width)
+    out = np.full(len(centres), -np.inf)
+    np.maximum.at(out, index[inside], y[inside])
     filled = np.isfinite(out)
     return centres[filled], out[filled]
 
