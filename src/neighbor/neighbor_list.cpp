@@ -73,6 +73,31 @@ public:
     }
   }
 
+  /// Per bin: 1 where it holds a particle whose rule is `rule`.
+  std::vector<std::uint8_t> binsHolding(const std::vector<RowRule> &rules, RowRule rule) const {
+    std::vector<std::uint8_t> holds(m_start.size() - 1, 0);
+    for (std::size_t i = 0; i < rules.size(); ++i)
+      if (rules[i] == rule) holds[m_cell_of[i]] = 1;
+    return holds;
+  }
+
+  /// True when a bin within kBinsPerRadius of bin c is flagged.
+  bool anyNear(const std::array<int, 3> &c, const std::vector<std::uint8_t> &flagged) const {
+    constexpr int reach = kBinsPerRadius;
+    for (int dz = -reach; dz <= reach; ++dz) {
+      const int z = c[2] + dz;
+      if (z < 0 || z >= m_dims[2]) continue;
+      for (int dy = -reach; dy <= reach; ++dy) {
+        const int y = c[1] + dy;
+        if (y < 0 || y >= m_dims[1]) continue;
+        const int x0 = std::max(0, c[0] - reach), x1 = std::min(m_dims[0] - 1, c[0] + reach);
+        for (int x = x0; x <= x1; ++x)
+          if (flagged[flat({x, y, z})]) return true;
+      }
+    }
+    return false;
+  }
+
 private:
   double m_size;
   Vec3 m_lo;
@@ -86,22 +111,35 @@ private:
 
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out) {
+  std::vector<RowRule> rules(positions.size(), RowRule::Never);
+  for (std::size_t i = 0; i < owned_count; ++i) rules[i] = !needs_row || needs_row(i) ? RowRule::Always : RowRule::Never;
+  buildNeighborList(positions, owned_count, wide_radius, narrow_radius, rules, out);
+}
+
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out) {
   if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
+  if (rules.size() != positions.size()) throw std::invalid_argument("buildNeighborList: one rule per position");
   const CellBins bins(positions, wide_radius / kBinsPerRadius);
+  const std::vector<std::uint8_t> anchored = bins.binsHolding(rules, RowRule::Always);
   const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
   NeighborRows &wide = out.wide, &narrow = out.narrow;
   wide.offset.assign(1, 0);
   narrow.offset.assign(1, 0);
+  out.has_row.assign(owned_count, 0);
   const std::size_t wide_guess = wide.index.size(), narrow_guess = narrow.index.size(); // last build's sizes
   wide.index.clear();
   narrow.index.clear();
   wide.index.reserve(wide_guess + wide_guess / 8);
   narrow.index.reserve(narrow_guess + narrow_guess / 8);
   for (std::size_t i = 0; i < owned_count; ++i) {
-    if (!needs_row || needs_row(i)) {
-      const Vec3 &pi = positions[i];
-      bins.forEachNear(bins.cellOf(pi), [&](std::int32_t j) {
+    const Vec3 &pi = positions[i];
+    const auto cell = bins.cellOf(pi);
+    const bool row = rules[i] == RowRule::Always || (rules[i] == RowRule::NearAlways && bins.anyNear(cell, anchored));
+    if (row) {
+      out.has_row[i] = 1;
+      bins.forEachNear(cell, [&](std::int32_t j) {
         if (static_cast<std::size_t>(j) == i) return;
         const double r2 = norm2(positions[j] - pi);
         if (r2 >= wide2) return;

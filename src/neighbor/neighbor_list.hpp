@@ -27,11 +27,24 @@ struct NeighborRows {
 struct NeighborList {
   NeighborRows wide;   ///< |r_ij| < wide radius (Laplacian)
   NeighborRows narrow; ///< |r_ij| < narrow radius (number density, gradient, divergence)
+  std::vector<std::uint8_t> has_row; ///< per owned particle: 1 where its rows were built
+
+  bool hasRow(std::size_t i) const { return has_row[i] != 0; }
 };
+
+/// Which particles get rows, so that the cost follows the water rather than the tank:
+///  Always      a row (fluid);
+///  NearAlways  a row only where an Always particle (owned or ghost) lies in the bins within
+///              reach, i.e. possibly within the wide radius (walls: a dry wall gets none);
+///  Never       no row (dummies).
+enum class RowRule : std::uint8_t { Never = 0, Always = 1, NearAlways = 2 };
 
 /// Builds both lists for positions[0 .. owned_count) against all of `positions`.
 /// \param needs_row  false for particles that get an empty row (may be empty: all rows)
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out);
+/// The same with a rule per particle (owned and ghost: rules.size() == positions.size()).
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out);
 
 } // namespace mps

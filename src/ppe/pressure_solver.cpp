@@ -82,10 +82,15 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscFunctionReturn(0);
 }
 
-std::int64_t PressureSolver::numberRows(ParticleSet &particles) {
+std::int64_t PressureSolver::numberRows(ParticleSet &particles, const NeighborList &lists) {
+  // unknowns: fluid, and walls with neighbour rows (near water); a dry wall holds P = 0
   m_row_particle.clear();
-  for (std::size_t i = 0; i < particles.ownedCount(); ++i)
-    if (particles.solvesPressure(i)) m_row_particle.push_back(static_cast<std::int32_t>(i));
+  auto &pressure = particles.pressure();
+  for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
+    if (!particles.solvesPressure(i)) continue;
+    if (lists.hasRow(i)) m_row_particle.push_back(static_cast<std::int32_t>(i));
+    else pressure[i] = 0.0;
+  }
   m_local_rows = static_cast<std::int64_t>(m_row_particle.size());
   m_row_start = m_comm.exclusiveScan(m_local_rows);
   m_global_rows = m_comm.sum(m_local_rows);

@@ -2,7 +2,7 @@
 // PressureSolver: assembles and solves the pressure Poisson equation of Yang, Tang & Wan,
 // eq. (8), once per step, as one distributed PETSc matrix over all ranks.
 //
-// Unknowns: every fluid and first-layer wall particle ("solvesPressure"), owned rows on each
+// Unknowns: every fluid and every wet first-layer wall particle (one with neighbour rows), owned rows on each
 // rank, numbered consecutively over the ranks by numberRows(). Dummies are no unknowns.
 // Row of an interior particle i (eq. 6 with Dirichlet P = 0 at surface particles):
 //     sum_j a_ij (P_i - P_j) = -rhs_i,   a_ij = 2D/(n0 lambda) W(r_ij),
@@ -44,7 +44,8 @@ public:
 
   /// Gives every owned pressure unknown its global row (dummies -1). Returns the global count.
   /// Ghost rows are then filled by a halo gather of ParticleSet::ppeRow().
-  std::int64_t numberRows(ParticleSet &particles);
+  /// Walls without neighbour rows (dry: no fluid within reach) are no unknowns; their pressure is set to 0.
+  std::int64_t numberRows(ParticleSet &particles, const NeighborList &lists);
 
   /// Assembles the matrix for the particles' current positions and surface flags (owned and
   /// ghost), solves with right-hand side `rhs` (eq. 8, one entry per owned particle) and writes

@@ -248,11 +248,16 @@ double TimeStepper::listSkin() const { return kNeighborListSkin * m_config.spaci
 
 void TimeStepper::findNeighbors() {
   // lists reach a skin beyond both radii, so that the collisions' small moves leave them
-  // complete (every operator weighs a pair by W(r), which is 0 from re on)
+  // complete (every operator weighs a pair by W(r), which is 0 from re on); rows for fluid,
+  // for walls near fluid only (a dry wall is P = 0 and no PPE unknown), none for dummies
   const auto &kind = m_particles.kind();
+  m_row_rules.resize(kind.size());
+  for (std::size_t i = 0; i < kind.size(); ++i)
+    m_row_rules[i] = kind[i] == ParticleKind::Fluid  ? RowRule::Always
+                     : kind[i] == ParticleKind::Wall ? RowRule::NearAlways
+                                                     : RowRule::Never;
   buildNeighborList(m_particles.position(), m_particles.ownedCount(), m_operators.laplacianWeight().re + listSkin(),
-                    m_operators.gradientWeight().re + listSkin(),
-                    [&](std::size_t i) { return kind[i] != ParticleKind::Dummy; }, m_neighbors);
+                    m_operators.gradientWeight().re + listSkin(), m_row_rules, m_neighbors);
 }
 
 void TimeStepper::predict(const TankKinematics &kinematics) {
@@ -363,7 +368,7 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
   const double rho = m_config.density, gamma = m_config.mps.gamma, tau = densityTimeScale();
-  m_pressure.numberRows(m_particles);
+  m_pressure.numberRows(m_particles, m_neighbors);
   m_halo.gather(m_particles.ppeRow());
   m_rhs.assign(m_particles.ownedCount(), 0.0);
   updateDummyGradient();

@@ -28,7 +28,7 @@ TEST_CASE("the PPE matrix is symmetric with a positive diagonal", "[ppe]") {
   StillTank tank;
   const Communicator comm(PETSC_COMM_WORLD);
   PressureSolver solver(comm, tank.ops);
-  const std::int64_t rows = solver.numberRows(tank.particles);
+  const std::int64_t rows = solver.numberRows(tank.particles, tank.list);
   CHECK(rows == static_cast<std::int64_t>(tank.particles.countOwned(ParticleKind::Fluid) +
                                           tank.particles.countOwned(ParticleKind::Wall)));
   solver.assemble(tank.particles, tank.list);
@@ -51,7 +51,7 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   StillTank tank;
   const Communicator comm(PETSC_COMM_WORLD);
   PressureSolver solver(comm, tank.ops);
-  solver.numberRows(tank.particles);
+  solver.numberRows(tank.particles, tank.list);
   const double rho = 1000, g = 9.81, l0 = tank.config.spacing;
   const Vec3 hydrostatic{0, 0, -rho * g}; // rho f for gravity alone
   std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
@@ -93,7 +93,7 @@ TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_amg_stencil", stencil) == 0);
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_ksp_rtol", "1e-10") == 0);
     PressureSolver solver(comm, tank.ops);
-    solver.numberRows(tank.particles);
+    solver.numberRows(tank.particles, tank.list);
     const PressureSolveReport report = solver.solve(tank.particles, tank.list, rhs);
     REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_amg_stencil") == 0);
     REQUIRE(PetscOptionsClearValue(nullptr, "-ppe_ksp_rtol") == 0);
