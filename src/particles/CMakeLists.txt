@@ -1,2 +1,2 @@
-add_library(mps_particles particle_set.cpp)
+add_library(mps_particles particle_set.cpp cell_order.cpp)
 target_link_libraries(mps_particles PUBLIC mps_core)

@@ -26,6 +26,15 @@ void ParticleSet::resizeGhosts(std::size_t count) {
   resizePerStepFields();
 }
 
+void ParticleSet::reorderOwned(const std::vector<std::int32_t> &order) {
+  if (ghostCount() != 0 || order.size() != m_owned) throw std::logic_error("ParticleSet::reorderOwned: one place per owned particle, no ghosts");
+  forEachPersistentField([&](auto &field) {
+    auto reordered = field;
+    for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = field[static_cast<std::size_t>(order[k])];
+    field.swap(reordered);
+  });
+}
+
 void ParticleSet::setOwnedCount(std::size_t owned) {
   m_owned = owned;
   resizePerStepFields();

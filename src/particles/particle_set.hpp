@@ -67,6 +67,8 @@ public:
     visit(m_kind);
     visit(m_global_id);
   }
+  /// Puts owned particle order[k] at place k, for every persistent field (no ghosts present).
+  void reorderOwned(const std::vector<std::int32_t> &order);
   /// After migration has resized the persistent fields: sets the owned count and sizes the
   /// per-step fields to match.
   void setOwnedCount(std::size_t owned);

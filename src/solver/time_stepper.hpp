@@ -27,6 +27,7 @@
 #include "parallel/halo_plan.hpp"
 #include "parallel/load_balancer.hpp"
 #include "parallel/migration_plan.hpp"
+#include "particles/cell_order.hpp"
 #include "particles/particle_set.hpp"
 #include "ppe/pressure_solver.hpp"
 #include "probes/pressure_probes.hpp"
@@ -41,6 +42,9 @@ namespace mps {
 /// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
 /// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient).
 constexpr double kNeighborListSkin = 0.05;
+/// Steps between two sorts of the owned particles into cell order (CellOrder): the water moves
+/// less than a cell in that many steps, and a sort costs about one pass over the fields.
+constexpr long kCellOrderInterval = 10;
 
 class TimeStepper {
 public:
@@ -89,6 +93,8 @@ public:
 private:
   void createParticles();
   void migrateParticles();
+  /// Sorts the owned particles into cell order every kCellOrderInterval steps.
+  void reorderParticles();
   double ownedWork() const;
   std::vector<double> ownedCellWork() const;
   void exchangeGhosts();
@@ -131,6 +137,7 @@ private:
   LoadBalancer m_balancer;
   HaloPlan m_halo;
   MigrationPlan m_migration;
+  CellOrder m_cell_order;
   ParticleSet m_particles;
   NeighborList m_neighbors;
   PressureSolver m_pressure;
