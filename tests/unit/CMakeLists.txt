@@ -15,3 +15,4 @@ target_compile_definitions(test_case_config PRIVATE MPS_TEST_DATA_DIR="${PROJECT
 mps_unit_test(test_cell_partition mps_parallel)
 mps_unit_test(test_tank_lattice mps_motion)
 mps_unit_test(test_pressure_probes mps_probes mps_motion)
+mps_unit_test(test_neighbor_rows mps_neighbor mps_particles)
