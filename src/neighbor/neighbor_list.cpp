@@ -17,7 +17,16 @@ constexpr int kBinsPerRadius = 2;
 
 class CellBins {
 public:
-  CellBins(const std::vector<Vec3> &positions, double cell_size) : m_size(cell_size) {
+  /// Bins on a fixed grid (the particles' cell order), or over the positions' bounding box.
+  CellBins(const std::vector<Vec3> &positions, const CellGrid &grid) : m_size(grid.cellSize()), m_grid(grid) {
+    fill(positions);
+  }
+  CellBins(const std::vector<Vec3> &positions, double cell_size)
+      : m_size(cell_size), m_grid(boundingGrid(positions, cell_size)) {
+    fill(positions);
+  }
+
+  static CellGrid boundingGrid(const std::vector<Vec3> &positions, double cell_size) {
     Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
     Vec3 hi = -lo;
     for (const Vec3 &p : positions)
@@ -26,17 +35,20 @@ public:
         lo[d] = std::min(lo[d], p[d]);
         hi[d] = std::max(hi[d], p[d]);
       }
-    m_lo = lo;
+    if (positions.empty()) lo = hi = Vec3{};
     std::size_t cells = 1;
-    for (int d = 0; d < 3; ++d) {
-      m_dims[d] = positions.empty() ? 1 : std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / m_size)) + 1);
-      cells *= static_cast<std::size_t>(m_dims[d]);
-    }
+    for (int d = 0; d < 3; ++d) cells *= static_cast<std::size_t>(std::floor((hi[d] - lo[d]) / cell_size)) + 1;
     if (cells > 32 * positions.size() + 1000000) throw std::runtime_error("CellBins: particle cloud far too spread out");
+    return CellGrid(lo, hi, cell_size);
+  }
+
+  void fill(const std::vector<Vec3> &positions) {
+    m_dims = m_grid.dims();
+    const std::size_t cells = m_grid.cellCount();
     m_start.assign(cells + 1, 0);
     m_cell_of.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      m_cell_of[i] = flat(cellOf(positions[i]));
+      m_cell_of[i] = m_grid.flat(m_grid.cellOf(positions[i]));
       ++m_start[m_cell_of[i] + 1];
     }
     for (std::size_t c = 0; c < cells; ++c) m_start[c + 1] += m_start[c];
@@ -45,17 +57,8 @@ public:
     for (std::size_t i = 0; i < positions.size(); ++i) m_sorted[fill[m_cell_of[i]]++] = static_cast<std::int32_t>(i);
   }
 
-  std::array<int, 3> cellOf(const Vec3 &p) const {
-    std::array<int, 3> c{};
-    for (int d = 0; d < 3; ++d) {
-      const double f = std::floor((p[d] - m_lo[d]) / m_size);
-      c[d] = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, m_dims[d] - 1.0)) : 0;
-    }
-    return c;
-  }
-  std::size_t flat(const std::array<int, 3> &c) const {
-    return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
-  }
+  std::array<int, 3> cellOf(const Vec3 &p) const { return m_grid.cellOf(p); }
+  std::size_t flat(const std::array<int, 3> &c) const { return m_grid.flat(c); }
 
   /// Calls visit(j) for every particle in the bins within kBinsPerRadius of bin c.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
@@ -100,7 +103,7 @@ public:
 
 private:
   double m_size;
-  Vec3 m_lo;
+  CellGrid m_grid;
   std::array<int, 3> m_dims{};
   std::vector<std::int64_t> m_start;
   std::vector<std::size_t> m_cell_of;
@@ -116,12 +119,12 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
   buildNeighborList(positions, owned_count, wide_radius, narrow_radius, rules, out);
 }
 
-void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
-                       double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out) {
+namespace {
+void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius, double narrow_radius,
+               const std::vector<RowRule> &rules, const CellBins &bins, NeighborList &out) {
   if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
   if (rules.size() != positions.size()) throw std::invalid_argument("buildNeighborList: one rule per position");
-  const CellBins bins(positions, wide_radius / kBinsPerRadius);
   const std::vector<std::uint8_t> anchored = bins.binsHolding(rules, RowRule::Always);
   const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
   NeighborRows &wide = out.wide, &narrow = out.narrow;
@@ -150,6 +153,23 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
     wide.offset.push_back(static_cast<std::int64_t>(wide.index.size()));
     narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
   }
+}
+
+} // namespace
+
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out) {
+  const CellBins bins(positions, wide_radius / kBinsPerRadius);
+  buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
+}
+
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,
+                       NeighborList &out) {
+  if (grid.cellSize() * kBinsPerRadius < wide_radius * (1 - 1e-12))
+    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than half the wide radius");
+  const CellBins bins(positions, grid);
+  buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
 }
 
 } // namespace mps

@@ -8,6 +8,7 @@
 // which `needs_row` is false (dummies) are left empty. Call after the ghost positions are
 // gathered; the lists stay valid as long as the positions they were built from.
 #include "core/vec3.hpp"
+#include "particles/cell_grid.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -46,5 +47,10 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
 /// The same with a rule per particle (owned and ghost: rules.size() == positions.size()).
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out);
+/// The same, binned on `grid` (cells at least half the wide radius): with the particles in the
+/// grid's cell order, every row lists its owned neighbours in nearly ascending index order.
+void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
+                       double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,
+                       NeighborList &out);
 
 } // namespace mps

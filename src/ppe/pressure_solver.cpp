@@ -185,14 +185,18 @@ PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, cons
 }
 
 void PressureSolver::sortRow(PetscInt *columns, PetscScalar *values, PetscInt count) {
-  m_order.resize(static_cast<std::size_t>(count));
-  std::iota(m_order.begin(), m_order.end(), 0);
-  std::sort(m_order.begin(), m_order.end(), [&](PetscInt a, PetscInt b) { return columns[a] < columns[b]; });
-  m_sorted_columns.assign(columns, columns + count);
-  m_sorted_values.assign(values, values + count);
-  for (PetscInt k = 0; k < count; ++k) {
-    columns[k] = m_sorted_columns[m_order[k]];
-    values[k] = m_sorted_values[m_order[k]];
+  // insertion sort: the rows come nearly sorted (particles in cell order, neighbours found bin by
+  // bin), so this costs about one pass
+  for (PetscInt k = 1; k < count; ++k) {
+    const PetscInt column = columns[k];
+    const PetscScalar value = values[k];
+    PetscInt m = k;
+    for (; m > 0 && columns[m - 1] > column; --m) {
+      columns[m] = columns[m - 1];
+      values[m] = values[m - 1];
+    }
+    columns[m] = column;
+    values[m] = value;
   }
 }
 

@@ -71,7 +71,7 @@ private:
   void emitRows(const ParticleSet &particles, const NeighborRows &neighbors, const KernelWeight &weight, double scale,
                 LocalRows &out) const;
   PetscErrorCode createMatrix(LocalRows &rows, Mat &matrix);
-  void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
+  static void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,
                              PressureSolveReport &report);
@@ -92,8 +92,6 @@ private:
   std::int64_t m_vector_rows = -1;          ///< local size of m_rhs and m_solution
   std::string m_matrix_type;                ///< -ppe_mat_type: hypre (default) or aij
   PetscLogEvent m_assembly_event = 0;
-  std::vector<PetscInt> m_order, m_sorted_columns; ///< sortRow's work space
-  std::vector<PetscScalar> m_sorted_values;
   int m_setup_every = 1;         ///< -ppe_setup_every: preconditioner set up every so many solves
   int m_solves_since_setup = 0;
 };

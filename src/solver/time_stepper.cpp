@@ -28,7 +28,8 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_decomposition(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm),
-      m_cell_order(m_lattice.boundsLow(), m_lattice.boundsHigh(), 0.5 * config.mps.re_laplacian * config.spacing),
+      m_cell_grid(m_lattice.boundsLow(), m_lattice.boundsHigh(),
+                  0.5 * (config.mps.re_laplacian + kNeighborListSkin) * config.spacing),
       m_pressure(m_comm, m_operators) {
   m_dt = config.dt;
   m_previous_dt = config.dt;
@@ -46,14 +47,11 @@ void TimeStepper::createParticles() {
   m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
     if (m_decomposition.ownerOf(p) == m_comm.rank()) m_particles.addOwned(p, kind, id);
   });
-  m_particles.reorderOwned(m_cell_order.permutation(m_particles.position(), m_particles.ownedCount()));
+  m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
 }
 
 void TimeStepper::reorderParticles() {
-  // at once after a repartition: the walls that arrived must take their place before a field
-  // output writes the wall layout
-  if (m_step % kCellOrderInterval != 0 && !m_repartitioned) return;
-  m_particles.reorderOwned(m_cell_order.permutation(m_particles.position(), m_particles.ownedCount()));
+  m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
 }
 
 std::int64_t TimeStepper::globalCount(ParticleKind kind) const {
@@ -229,7 +227,7 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_migration.build(m_particles.position(), m_particles.ownedCount(), MigrationPlan::Reach::AnyRank);
   m_particles.forEachPersistentField([&](auto &field) { m_migration.apply(field); });
   m_particles.setOwnedCount(m_migration.ownedAfter());
-  m_particles.reorderOwned(m_cell_order.permutation(m_particles.position(), m_particles.ownedCount()));
+  m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
   // the history goes on: this partition counts as one more repartition
   m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_step, ownedWork());
 }
@@ -269,7 +267,7 @@ void TimeStepper::findNeighbors() {
                      : kind[i] == ParticleKind::Wall ? RowRule::NearAlways
                                                      : RowRule::Never;
   buildNeighborList(m_particles.position(), m_particles.ownedCount(), m_operators.laplacianWeight().re + listSkin(),
-                    m_operators.gradientWeight().re + listSkin(), m_row_rules, m_neighbors);
+                    m_operators.gradientWeight().re + listSkin(), m_row_rules, m_cell_grid, m_neighbors);
 }
 
 void TimeStepper::predict(const TankKinematics &kinematics) {

@@ -27,7 +27,7 @@
 #include "parallel/halo_plan.hpp"
 #include "parallel/load_balancer.hpp"
 #include "parallel/migration_plan.hpp"
-#include "particles/cell_order.hpp"
+#include "particles/cell_grid.hpp"
 #include "particles/particle_set.hpp"
 #include "ppe/pressure_solver.hpp"
 #include "probes/pressure_probes.hpp"
@@ -42,9 +42,6 @@ namespace mps {
 /// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
 /// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient).
 constexpr double kNeighborListSkin = 0.05;
-/// Steps between two sorts of the owned particles into cell order (CellOrder): the water moves
-/// less than a cell in that many steps, and a sort costs about one pass over the fields.
-constexpr long kCellOrderInterval = 10;
 
 class TimeStepper {
 public:
@@ -93,7 +90,8 @@ public:
 private:
   void createParticles();
   void migrateParticles();
-  /// Sorts the owned particles into cell order every kCellOrderInterval steps.
+  /// Sorts the owned particles into the cell order of the neighbour search's grid (every step:
+  /// a counting sort and one pass over the persistent fields).
   void reorderParticles();
   double ownedWork() const;
   std::vector<double> ownedCellWork() const;
@@ -137,7 +135,7 @@ private:
   LoadBalancer m_balancer;
   HaloPlan m_halo;
   MigrationPlan m_migration;
-  CellOrder m_cell_order;
+  CellGrid m_cell_grid; ///< cells of half the lists' wide radius: particle order and neighbour bins
   ParticleSet m_particles;
   NeighborList m_neighbors;
   PressureSolver m_pressure;

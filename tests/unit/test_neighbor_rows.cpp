@@ -1,7 +1,7 @@
 // Cell order of the particles and the neighbour list's row rules: the pieces that let the cost
 // follow the water (ARCHITECTURE.md, "One neighbour list per step").
 #include "neighbor/neighbor_list.hpp"
-#include "particles/cell_order.hpp"
+#include "particles/cell_grid.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,14 +10,14 @@
 
 using namespace mps;
 
-TEST_CASE("CellOrder sorts a shuffled lattice into cell order, stably", "[order]") {
+TEST_CASE("CellGrid sorts a shuffled lattice into cell order, stably", "[order]") {
   std::vector<Vec3> x;
   for (int k = 0; k < 6; ++k)
     for (int j = 0; j < 5; ++j)
       for (int i = 0; i < 7; ++i) x.push_back({0.01 * i, 0.01 * j, 0.01 * k});
   std::mt19937 random(7);
   std::shuffle(x.begin(), x.end(), random);
-  const CellOrder order({0, 0, 0}, {0.07, 0.05, 0.06}, 0.02);
+  const CellGrid order({0, 0, 0}, {0.07, 0.05, 0.06}, 0.02);
   REQUIRE_FALSE(order.isSorted(x, x.size())); // the check can fail
   const std::vector<std::int32_t> perm = order.permutation(x, x.size());
   std::vector<std::int32_t> seen(perm);
