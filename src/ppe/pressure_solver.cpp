@@ -63,13 +63,13 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(KSPSetInitialGuessNonzero(m_ksp, PETSC_TRUE));
   for (const auto &option : kHypreDefaults) PetscCall(setDefaultOption(option[0], option[1]));
   PetscCall(KSPSetFromOptions(m_ksp));
-  char matrix_type[64] = "hypre";
+  char matrix_type[64] = "aij";
   PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-mat_type", matrix_type, sizeof matrix_type, nullptr));
   m_matrix_type = matrix_type;
   PetscCheck(m_matrix_type == MATHYPRE || m_matrix_type == MATAIJ, m_comm.raw(), PETSC_ERR_ARG_WRONG,
              "-ppe_mat_type must be hypre or aij");
   PetscCall(PetscLogEventRegister("PPEAssembly", MAT_CLASSID, &m_assembly_event));
-  char stencil[16] = "wide";
+  char stencil[16] = "narrow";
   PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-amg_stencil", stencil, sizeof stencil, nullptr));
   PetscCheck(std::string(stencil) == "wide" || std::string(stencil) == "narrow", m_comm.raw(), PETSC_ERR_ARG_WRONG,
              "-ppe_amg_stencil must be wide or narrow");
@@ -108,23 +108,20 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
                               double scale, LocalRows &out) const {
   // one pass over the rows: eq. (6)'s coefficient scale W(r) per pair, computed once; dummies
   // are no unknowns (their share is on the right-hand side), surface neighbours (P = 0) add to
-  // the diagonal only, and pairs in the lists' skin beyond re (W = 0) are no entries
+  // the diagonal only, and pairs in the lists' skin beyond re (W = 0) are no entries. Columns
+  // of this rank's unknowns go to the diagonal block (local numbers), the others to the
+  // off-diagonal block (global numbers); each row part ends sorted.
   const auto &kind = particles.kind();
   const auto &surface = particles.surface();
   const auto &row_of = particles.ppeRow();
   const auto &x = particles.position();
   const double re2 = weight.re * weight.re;
   const std::int64_t row_end = m_row_start + m_local_rows;
-  out.offset.assign(1, 0);
-  out.columns.clear();
-  out.values.clear();
-  out.diagonal_count.assign(m_local_rows, 1);
-  out.off_diagonal_count.assign(m_local_rows, 0);
+  out.clear();
   for (std::int64_t r = 0; r < m_local_rows; ++r) {
     const std::size_t i = m_row_particle[r];
-    const std::size_t diagonal = out.values.size();
-    out.columns.push_back(static_cast<PetscInt>(m_row_start + r));
-    out.values.push_back(surface[i] ? m_identity_scale : 0.0);
+    const std::size_t first = out.columns.size(), first_off = out.off_columns.size();
+    double diagonal = surface[i] ? m_identity_scale : 0.0;
     if (!surface[i])
       for (std::int64_t k = neighbors.begin(i); k < neighbors.end(i); ++k) {
         const std::size_t j = neighbors.index[k];
@@ -132,38 +129,74 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
         const double r2 = norm2(x[j] - x[i]);
         if (r2 >= re2) continue;
         const double a = scale * weight(std::sqrt(r2));
-        out.values[diagonal] += a;
+        diagonal += a;
         if (surface[j]) continue;
-        out.columns.push_back(static_cast<PetscInt>(row_of[j]));
-        out.values.push_back(-a);
-        (row_of[j] >= m_row_start && row_of[j] < row_end ? out.diagonal_count[r] : out.off_diagonal_count[r]) += 1;
+        const std::int64_t column = row_of[j];
+        if (column >= m_row_start && column < row_end) {
+          out.columns.push_back(static_cast<PetscInt>(column - m_row_start));
+          out.values.push_back(-a);
+        } else {
+          out.off_columns.push_back(static_cast<PetscInt>(column));
+          out.off_values.push_back(-a);
+        }
       }
-    out.offset.push_back(static_cast<std::int64_t>(out.values.size()));
+    out.columns.push_back(static_cast<PetscInt>(r)); // the diagonal, sorted into place below
+    out.values.push_back(diagonal);
+    sortRow(out.columns.data() + first, out.values.data() + first, static_cast<PetscInt>(out.columns.size() - first));
+    sortRow(out.off_columns.data() + first_off, out.off_values.data() + first_off,
+            static_cast<PetscInt>(out.off_columns.size() - first_off));
+    out.offset.push_back(static_cast<PetscInt>(out.columns.size()));
+    out.off_offset.push_back(static_cast<PetscInt>(out.off_columns.size()));
   }
+}
+
+void PressureSolver::LocalRows::clear() {
+  offset.assign(1, 0);
+  off_offset.assign(1, 0);
+  columns.clear();
+  values.clear();
+  off_columns.clear();
+  off_values.clear();
 }
 
 PetscErrorCode PressureSolver::createMatrix(LocalRows &rows, Mat &matrix) {
   PetscFunctionBeginUser;
   PetscCall(MatDestroy(&matrix));
+  if (m_matrix_type == MATAIJ) {
+    // the rows' arrays become the matrix as they are (no copy, no insertion): they live in
+    // `rows` until the next assembly, after the KSP has released this matrix
+    PetscCall(MatCreateMPIAIJWithSplitArrays(m_comm.raw(), m_local_rows, m_local_rows, m_global_rows, m_global_rows,
+                                             rows.offset.data(), rows.columns.data(), rows.values.data(),
+                                             rows.off_offset.data(), rows.off_columns.data(), rows.off_values.data(),
+                                             &matrix));
+    PetscFunctionReturn(0);
+  }
+  // hypre's IJ format: PCHYPRE then takes the matrix as it is (no MatConvert)
   PetscCall(MatCreate(m_comm.raw(), &matrix));
   PetscCall(MatSetSizes(matrix, m_local_rows, m_local_rows, m_global_rows, m_global_rows));
-  const bool hypre = m_matrix_type == MATHYPRE;
-  PetscCall(MatSetType(matrix, m_matrix_type.c_str()));
-  if (hypre) {
-    // straight into hypre's IJ format: PCHYPRE then takes the matrix as it is (no MatConvert)
-    PetscCall(MatHYPRESetPreallocation(matrix, 0, rows.diagonal_count.data(), 0, rows.off_diagonal_count.data()));
-  } else {
-    PetscCall(MatSeqAIJSetPreallocation(matrix, 0, rows.diagonal_count.data()));
-    PetscCall(MatMPIAIJSetPreallocation(matrix, 0, rows.diagonal_count.data(), 0, rows.off_diagonal_count.data()));
-    PetscCall(MatSetOption(matrix, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(MatSetType(matrix, MATHYPRE));
+  std::vector<PetscInt> diagonal_count(m_local_rows), off_diagonal_count(m_local_rows);
+  for (std::int64_t r = 0; r < m_local_rows; ++r) {
+    diagonal_count[r] = rows.offset[r + 1] - rows.offset[r];
+    off_diagonal_count[r] = rows.off_offset[r + 1] - rows.off_offset[r];
   }
+  PetscCall(MatHYPRESetPreallocation(matrix, 0, diagonal_count.data(), 0, off_diagonal_count.data()));
+  std::vector<PetscInt> columns;
+  std::vector<PetscScalar> values;
   for (std::int64_t r = 0; r < m_local_rows; ++r) {
     const PetscInt row = static_cast<PetscInt>(m_row_start + r);
-    PetscInt *columns = rows.columns.data() + rows.offset[r];
-    PetscScalar *values = rows.values.data() + rows.offset[r];
-    const PetscInt count = static_cast<PetscInt>(rows.offset[r + 1] - rows.offset[r]);
-    if (!hypre) sortRow(columns, values, count); // AIJ inserts sorted columns without shifting
-    PetscCall(MatSetValues(matrix, 1, &row, count, columns, values, INSERT_VALUES));
+    columns.clear();
+    values.clear();
+    for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k) {
+      columns.push_back(static_cast<PetscInt>(m_row_start + rows.columns[k]));
+      values.push_back(rows.values[k]);
+    }
+    for (PetscInt k = rows.off_offset[r]; k < rows.off_offset[r + 1]; ++k) {
+      columns.push_back(rows.off_columns[k]);
+      values.push_back(rows.off_values[k]);
+    }
+    PetscCall(MatSetValues(matrix, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(), values.data(),
+                           INSERT_VALUES));
   }
   PetscCall(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
@@ -173,12 +206,15 @@ PetscErrorCode PressureSolver::createMatrix(LocalRows &rows, Mat &matrix) {
 PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, const NeighborList &lists) {
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(m_assembly_event, 0, 0, 0, 0));
-  emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_rows);
-  PetscCall(createMatrix(m_rows, m_matrix));
+  // the matrices of the last step go first: their arrays are about to be rewritten
+  PetscCall(MatDestroy(&m_matrix));
+  PetscCall(MatDestroy(&m_preconditioning_matrix));
+  emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_wide_rows);
+  PetscCall(createMatrix(m_wide_rows, m_matrix));
   if (m_amg_narrow) {
-    emitRows(particles, lists.narrow, m_narrow_laplacian.laplacianWeight(),
-             m_narrow_laplacian.laplacianScale(), m_rows);
-    PetscCall(createMatrix(m_rows, m_preconditioning_matrix));
+    emitRows(particles, lists.narrow, m_narrow_laplacian.laplacianWeight(), m_narrow_laplacian.laplacianScale(),
+             m_narrow_rows);
+    PetscCall(createMatrix(m_narrow_rows, m_preconditioning_matrix));
   }
   PetscCall(PetscLogEventEnd(m_assembly_event, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -186,7 +222,7 @@ PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, cons
 
 void PressureSolver::sortRow(PetscInt *columns, PetscScalar *values, PetscInt count) {
   // insertion sort: the rows come nearly sorted (particles in cell order, neighbours found bin by
-  // bin), so this costs about one pass
+  // bin on the same cells), so this costs about one pass
   for (PetscInt k = 1; k < count; ++k) {
     const PetscInt column = columns[k];
     const PetscScalar value = values[k];

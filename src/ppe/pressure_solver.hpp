@@ -12,9 +12,13 @@
 // when particles reach or leave the surface.
 //
 // Solver: KSP with options prefix "ppe_", default CG + hypre BoomerAMG with HMIS coarsening,
-// ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5; every -ppe_ksp_*
-// and -ppe_pc_* option overrides these. Each solve starts from the particles' previous pressure.
-// -ppe_setup_every N (default 1) keeps the preconditioner of one step for N solves.
+// ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5, l1-Gauss-Seidel
+// smoothing (forward down, backward up); every -ppe_ksp_* and -ppe_pc_* option overrides these.
+// BoomerAMG is built on eq. (6) at the gradient radius over the same unknowns
+// (-ppe_amg_stencil narrow, the default; wide: on the matrix itself); the matrix is PETSc AIJ
+// made from this rank's rows without a copy (-ppe_mat_type aij, the default; hypre: hypre's IJ
+// format). Each solve starts from the particles' previous pressure. -ppe_setup_every N
+// (default 1) keeps the preconditioner of one step for N solves while no rank's row count changes.
 #include "core/communicator.hpp"
 #include "mps/mps_operators.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -59,13 +63,13 @@ public:
 
 private:
   PetscErrorCode createSolver();
-  /// This rank's rows of a matrix in compressed-row form, with their diagonal- and
-  /// off-diagonal-block counts for preallocation.
+  /// This rank's rows of a matrix in compressed-row form, split into the diagonal block
+  /// (columns of this rank's unknowns, numbered locally) and the off-diagonal block (global
+  /// numbers), each row part sorted: the layout of MatCreateMPIAIJWithSplitArrays.
   struct LocalRows {
-    std::vector<std::int64_t> offset;
-    std::vector<PetscInt> columns;
-    std::vector<PetscScalar> values;
-    std::vector<PetscInt> diagonal_count, off_diagonal_count;
+    std::vector<PetscInt> offset, columns, off_offset, off_columns;
+    std::vector<PetscScalar> values, off_values;
+    void clear();
   };
   /// The local rows of eq. (6) with coefficient scale W(r) over `neighbors`.
   void emitRows(const ParticleSet &particles, const NeighborRows &neighbors, const KernelWeight &weight, double scale,
@@ -82,7 +86,7 @@ private:
   MpsOperators m_narrow_laplacian;
   bool m_amg_narrow = false;
   Mat m_preconditioning_matrix = nullptr;
-  LocalRows m_rows; ///< work space of the assembly
+  LocalRows m_wide_rows, m_narrow_rows; ///< the arrays of m_matrix and m_preconditioning_matrix (AIJ)
   double m_identity_scale;
   KSP m_ksp = nullptr;
   Mat m_matrix = nullptr;

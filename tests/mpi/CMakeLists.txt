@@ -15,3 +15,4 @@ add_test(NAME mpi-np4-test_halo_exchange COMMAND ${MPS_MPIRUN} 4 $<TARGET_FILE:t
 set_tests_properties(mpi-np4-test_halo_exchange PROPERTIES LABELS mpi ENVIRONMENT "${MPS_TEST_ENV}" PROCESSORS 2)
 
 mps_mpi_test(test_field_output 2 mps_output mps_parallel mps_motion)
+mps_mpi_test(test_ppe_matrix 2 mps_ppe mps_parallel mps_motion mps_neighbor)
