@@ -10,20 +10,36 @@ namespace mps {
 
 namespace {
 
-/// Uniform bins over the bounding box of the positions; particles sorted by bin. Bins are half
-/// the search radius wide and searched two bins out: 5^3 bins of (r/2)^3 hold 3.7 times the
-/// sphere's volume, against 6.4 times for 3^3 bins of r^3.
-constexpr int kBinsPerRadius = 2;
+/// Bins of a quarter of the search radius, searched four bins out, less the runs of bins that lie
+/// wholly beyond the radius: 9.6 r^3 of candidates for the sphere's 4.2 r^3, against 15.6 r^3
+/// for 5^3 bins of r/2 and 27 r^3 for 3^3 bins of r.
+constexpr int kBinsPerRadius = kNeighborBinsPerRadius;
 
 class CellBins {
 public:
   /// Bins on a fixed grid (the particles' cell order), or over the positions' bounding box.
-  CellBins(const std::vector<Vec3> &positions, const CellGrid &grid) : m_size(grid.cellSize()), m_grid(grid) {
+  CellBins(const std::vector<Vec3> &positions, const CellGrid &grid, double radius)
+      : m_size(grid.cellSize()), m_grid(grid) {
     fill(positions);
+    pruneStencil(radius);
   }
-  CellBins(const std::vector<Vec3> &positions, double cell_size)
-      : m_size(cell_size), m_grid(boundingGrid(positions, cell_size)) {
+  CellBins(const std::vector<Vec3> &positions, double radius)
+      : m_size(radius / kBinsPerRadius), m_grid(boundingGrid(positions, radius / kBinsPerRadius)) {
     fill(positions);
+    pruneStencil(radius);
+  }
+
+  /// For each (dz, dy) the x reach whose bins can hold a point within `radius` of a point in
+  /// the centre bin (-1: none).
+  void pruneStencil(double radius) {
+    constexpr int reach = kBinsPerRadius;
+    for (int dz = -reach; dz <= reach; ++dz)
+      for (int dy = -reach; dy <= reach; ++dy) {
+        const double gz = std::max(0, std::abs(dz) - 1) * m_size, gy = std::max(0, std::abs(dy) - 1) * m_size;
+        const double left = radius * radius - gz * gz - gy * gy;
+        m_x_reach[dz + reach][dy + reach] =
+            left < 0 ? -1 : std::min(reach, 1 + static_cast<int>(std::floor(std::sqrt(left) / m_size)));
+      }
   }
 
   static CellGrid boundingGrid(const std::vector<Vec3> &positions, double cell_size) {
@@ -60,16 +76,16 @@ public:
   std::array<int, 3> cellOf(const Vec3 &p) const { return m_grid.cellOf(p); }
   std::size_t flat(const std::array<int, 3> &c) const { return m_grid.flat(c); }
 
-  /// Calls visit(j) for every particle in the bins within kBinsPerRadius of bin c.
+  /// Calls visit(j) for every particle in the bins near bin c that can hold a neighbour.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
     constexpr int reach = kBinsPerRadius;
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
       for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c[1] + dy;
-        if (y < 0 || y >= m_dims[1]) continue;
-        const int x0 = std::max(0, c[0] - reach), x1 = std::min(m_dims[0] - 1, c[0] + reach);
+        const int y = c[1] + dy, xr = m_x_reach[dz + reach][dy + reach];
+        if (y < 0 || y >= m_dims[1] || xr < 0) continue;
+        const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
         const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
         for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s]);
       }
@@ -84,16 +100,16 @@ public:
     return holds;
   }
 
-  /// True when a bin within kBinsPerRadius of bin c is flagged.
+  /// True when a bin that forEachNear(c) visits is flagged.
   bool anyNear(const std::array<int, 3> &c, const std::vector<std::uint8_t> &flagged) const {
     constexpr int reach = kBinsPerRadius;
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
       for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c[1] + dy;
-        if (y < 0 || y >= m_dims[1]) continue;
-        const int x0 = std::max(0, c[0] - reach), x1 = std::min(m_dims[0] - 1, c[0] + reach);
+        const int y = c[1] + dy, xr = m_x_reach[dz + reach][dy + reach];
+        if (y < 0 || y >= m_dims[1] || xr < 0) continue;
+        const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
         for (int x = x0; x <= x1; ++x)
           if (flagged[flat({x, y, z})]) return true;
       }
@@ -104,6 +120,7 @@ public:
 private:
   double m_size;
   CellGrid m_grid;
+  int m_x_reach[2 * kBinsPerRadius + 1][2 * kBinsPerRadius + 1] = {};
   std::array<int, 3> m_dims{};
   std::vector<std::int64_t> m_start;
   std::vector<std::size_t> m_cell_of;
@@ -159,7 +176,7 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
 
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out) {
-  const CellBins bins(positions, wide_radius / kBinsPerRadius);
+  const CellBins bins(positions, wide_radius);
   buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
 }
 
@@ -167,8 +184,8 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
                        double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,
                        NeighborList &out) {
   if (grid.cellSize() * kBinsPerRadius < wide_radius * (1 - 1e-12))
-    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than half the wide radius");
-  const CellBins bins(positions, grid);
+    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than the wide radius / kNeighborBinsPerRadius");
+  const CellBins bins(positions, grid, wide_radius);
   buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
 }
 

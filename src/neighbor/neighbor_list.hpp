@@ -16,6 +16,10 @@
 
 namespace mps {
 
+/// The search bins a radius into this many cells (a CellGrid for the search needs cells of at
+/// least radius / kNeighborBinsPerRadius).
+constexpr int kNeighborBinsPerRadius = 4;
+
 /// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).
 struct NeighborRows {
   std::vector<std::int64_t> offset{0};
@@ -47,7 +51,7 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
 /// The same with a rule per particle (owned and ghost: rules.size() == positions.size()).
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out);
-/// The same, binned on `grid` (cells at least half the wide radius): with the particles in the
+/// The same, binned on `grid` (cells at least wide radius / kNeighborBinsPerRadius): with the particles in the
 /// grid's cell order, every row lists its owned neighbours in nearly ascending index order.
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,

@@ -29,7 +29,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm),
       m_cell_grid(m_lattice.boundsLow(), m_lattice.boundsHigh(),
-                  0.5 * (config.mps.re_laplacian + kNeighborListSkin) * config.spacing),
+                  (config.mps.re_laplacian + kNeighborListSkin) * config.spacing / kNeighborBinsPerRadius),
       m_pressure(m_comm, m_operators) {
   m_dt = config.dt;
   m_previous_dt = config.dt;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 using namespace mps;
 
@@ -56,4 +57,39 @@ TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[nei
   const auto first = list.wide.index.begin() + list.wide.begin(1), last = list.wide.index.begin() + list.wide.end(1);
   CHECK(std::find(first, last, 0) != last);
   CHECK(list.wide.end(1) - list.wide.begin(1) == 5); // x = 0, 0.02, 0.03, 0.04, 0.05 (0.01 is itself)
+}
+
+TEST_CASE("the pruned bin search finds exactly the pairs within each radius", "[neighbors]") {
+  // random points against an all-pairs search, binned over the bounding box and on a grid
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(0.0, 0.1);
+  std::vector<Vec3> x(1500);
+  for (Vec3 &p : x) p = {u(random), u(random), 0.5 * u(random)};
+  const double wide = 0.0201, narrow = 0.0105;
+  const CellGrid grid({0, 0, 0}, {0.1, 0.1, 0.05}, wide / kNeighborBinsPerRadius);
+  const std::vector<RowRule> all(x.size(), RowRule::Always);
+  NeighborList boxed, gridded;
+  buildNeighborList(x, x.size(), wide, narrow, nullptr, boxed);
+  buildNeighborList(x, x.size(), wide, narrow, all, grid, gridded);
+  std::size_t wrong = 0, pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::set<std::int32_t> expected_wide, expected_narrow;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      if (j == i) continue;
+      const double r2 = norm2(x[j] - x[i]);
+      if (r2 < wide * wide) expected_wide.insert(static_cast<std::int32_t>(j));
+      if (r2 < narrow * narrow) expected_narrow.insert(static_cast<std::int32_t>(j));
+    }
+    pairs += expected_wide.size();
+    for (const NeighborList *list : {&boxed, &gridded}) {
+      const std::set<std::int32_t> found_wide(list->wide.index.begin() + list->wide.begin(i),
+                                              list->wide.index.begin() + list->wide.end(i));
+      const std::set<std::int32_t> found_narrow(list->narrow.index.begin() + list->narrow.begin(i),
+                                                list->narrow.index.begin() + list->narrow.end(i));
+      wrong += (found_wide != expected_wide) + (found_narrow != expected_narrow);
+    }
+  }
+  INFO(pairs << " pairs within the wide radius");
+  CHECK(pairs > 10 * x.size()); // the test has neighbours to find
+  CHECK(wrong == 0);
 }
