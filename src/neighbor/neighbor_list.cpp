@@ -71,12 +71,15 @@ public:
     m_sorted.resize(positions.size());
     std::vector<std::int64_t> fill(m_start.begin(), m_start.end() - 1);
     for (std::size_t i = 0; i < positions.size(); ++i) m_sorted[fill[m_cell_of[i]]++] = static_cast<std::int32_t>(i);
+    // the positions in bin order too: a search reads its candidates' positions in sequence
+    m_sorted_position.resize(positions.size());
+    for (std::size_t s = 0; s < positions.size(); ++s) m_sorted_position[s] = positions[m_sorted[s]];
   }
 
   std::array<int, 3> cellOf(const Vec3 &p) const { return m_grid.cellOf(p); }
   std::size_t flat(const std::array<int, 3> &c) const { return m_grid.flat(c); }
 
-  /// Calls visit(j) for every particle in the bins near bin c that can hold a neighbour.
+  /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
     constexpr int reach = kBinsPerRadius;
     for (int dz = -reach; dz <= reach; ++dz) {
@@ -87,7 +90,7 @@ public:
         if (y < 0 || y >= m_dims[1] || xr < 0) continue;
         const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
         const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
-        for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s]);
+        for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s], m_sorted_position[s]);
       }
     }
   }
@@ -125,6 +128,7 @@ private:
   std::vector<std::int64_t> m_start;
   std::vector<std::size_t> m_cell_of;
   std::vector<std::int32_t> m_sorted;
+  std::vector<Vec3> m_sorted_position;
 };
 
 } // namespace
@@ -159,9 +163,9 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
     const bool row = rules[i] == RowRule::Always || (rules[i] == RowRule::NearAlways && bins.anyNear(cell, anchored));
     if (row) {
       out.has_row[i] = 1;
-      bins.forEachNear(cell, [&](std::int32_t j) {
+      bins.forEachNear(cell, [&](std::int32_t j, const Vec3 &pj) {
         if (static_cast<std::size_t>(j) == i) return;
-        const double r2 = norm2(positions[j] - pi);
+        const double r2 = norm2(pj - pi);
         if (r2 >= wide2) return;
         wide.index.push_back(j);
         if (r2 < narrow2) narrow.index.push_back(j);
