@@ -3,6 +3,7 @@
 # about 4 500 to 1 000 000 fluid particles, STEPS steps each on RANKS ranks; prints the mean and
 # largest iteration count per size. Iteration counts do not depend on machine speed.
 #   benchmarks/ksp_scaling.sh [STEPS=3] [RANKS=2] [OUT=runs/ksp_scaling] [extra mpslosh options...]
+# MPSLOSH_BINARY (default build/mpslosh) names the executable.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 steps="${1:-3}"; ranks="${2:-2}"; out="${3:-$root/runs/ksp_scaling}"; shift $(( $# < 3 ? $# : 3 ))
