@@ -18,6 +18,11 @@ Needs numpy and h5py: run with Debian's /usr/bin/python3 (python3-numpy, python3
   check_output.py signal --out DIR
       starts a long run, sends SIGUSR1 to mpirun after the first progress lines: the run must
       write a checkpoint, say so, exit 0 with "completed": false; a restart then finishes it.
+  check_output.py kill --out DIR
+      starts a long run with a checkpoint every 0.01 s, kills one rank (SIGKILL to the process,
+      not to mpirun) after the second checkpoint: every rank must be gone within 30 s and mpirun
+      must exit non-zero; a restart from the newest checkpoint to T must end bitwise equal to an
+      uninterrupted run 0 -> T on the same ranks.
 Common: --exe, --case, --mpirun, --ranks, --time-end (T). Last line: "N passed, M failed".
 """
 import argparse
@@ -220,9 +225,80 @@ def check_signal(args):
     return checks
 
 
+def rank_processes(proc, exe):
+    """PIDs of the ranks that mpirun `proc` started: its descendants running `exe`."""
+    found, parents = [], [proc.pid]
+    while parents:
+        pid = parents.pop()
+        try:
+            with open(f"/proc/{pid}/task/{pid}/children") as f:
+                children = [int(c) for c in f.read().split()]
+        except OSError:
+            continue
+        for child in children:
+            try:
+                with open(f"/proc/{child}/cmdline", "rb") as f:
+                    argv0 = f.read().split(b"\0")[0].decode()
+            except OSError:
+                continue
+            if os.path.basename(argv0) == os.path.basename(exe):
+                found.append(child)
+            parents.append(child)
+    return found
+
+
+def check_kill(args):
+    T, every = args.time_end, 0.01
+    killed_dir, full_dir = os.path.join(args.out, "killed"), os.path.join(args.out, "full")
+    cmd = command(args, args.ranks, ["-output_dir", killed_dir, "-time_end", "100", "-output_checkpoint_every",
+                                     str(every), "-output_checkpoint_keep", "3"])
+    print("+ " + " ".join(cmd), flush=True)
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=ENV)
+    folder = os.path.join(killed_dir, "checkpoints")
+    started = time.time()
+    while time.time() - started < 600 and proc.poll() is None:
+        if os.path.isdir(folder) and len([n for n in os.listdir(folder) if n.endswith(".h5")]) >= 2:
+            break
+        time.sleep(0.2)
+    ranks = rank_processes(proc, args.exe)
+    checks = [("the run is up with one process per rank", len(ranks) == args.ranks, f"{ranks}")]
+    if not ranks:
+        proc.kill()
+        return checks
+    time.sleep(0.5)  # into the next steps, between checkpoints
+    os.kill(ranks[-1], signal.SIGKILL)
+    killed_at = time.time()
+    try:
+        _, stderr = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return checks + [("every rank ends within 30 s of the kill", False, "mpirun still running after 60 s")]
+    def alive():
+        return [pid for pid in ranks if os.path.exists(f"/proc/{pid}") and
+                open(f"/proc/{pid}/stat").read().split()[2] != "Z"]
+    while alive() and time.time() - killed_at < 30:  # mpirun may exit just before its ranks do
+        time.sleep(0.1)
+    ended = time.time() - killed_at
+    print(f"kill: one rank killed; every rank gone {ended:.1f} s later, mpirun status {proc.returncode}")
+    checks.append(("every rank ends within 30 s of the kill", ended <= 30 and not alive(), f"{ended:.1f} s, alive {alive()}"))
+    checks.append(("mpirun exits non-zero", proc.returncode != 0, str(proc.returncode)))
+    checkpoint = latest_checkpoint(killed_dir)
+    restarted = os.path.join(args.out, "restarted")
+    r1 = run(args, ["-output_dir", restarted, "-time_end", str(T), "-restart", checkpoint])
+    r2 = run(args, ["-output_dir", full_dir, "-time_end", str(T)])
+    checks.append(("the restart from the last checkpoint and the uninterrupted run exit 0",
+                   r1.returncode == 0 and r2.returncode == 0, f"{r1.returncode}, {r2.returncode}"))
+    if r1.returncode == 0 and r2.returncode == 0:
+        a, b = checkpoint_particles(latest_checkpoint(full_dir)), checkpoint_particles(latest_checkpoint(restarted))
+        differing = [k for k in a if not np.array_equal(a[k], b[k])]
+        print(f"kill: restarted from {os.path.basename(checkpoint)}; fields differing bitwise at T: {differing or 'none'}")
+        checks.append(("restart from the last checkpoint: final state bitwise equal", not differing, str(differing)))
+    return checks
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["xdmf", "paraview", "restart", "signal"])
+    parser.add_argument("mode", choices=["xdmf", "paraview", "restart", "signal", "kill"])
     parser.add_argument("--exe", required=True)
     parser.add_argument("--case", required=True)
     parser.add_argument("--out", required=True)
@@ -234,7 +310,8 @@ def main():
     parser.add_argument("--tolerance-pa", type=float, default=0.5)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    checks = {"xdmf": check_xdmf, "paraview": check_paraview, "restart": check_restart, "signal": check_signal}[args.mode](args)
+    checks = {"xdmf": check_xdmf, "paraview": check_paraview, "restart": check_restart, "signal": check_signal,
+              "kill": check_kill}[args.mode](args)
     failed = 0
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name}" + ("" if ok else f" ({detail})"))

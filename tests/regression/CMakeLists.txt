@@ -48,7 +48,7 @@ set_tests_properties(regression-np2-sway-motion-file PROPERTIES LABELS regressio
 set(MPS_OUTPUT_CHECK /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_output.py)
 set(MPS_OUTPUT_ARGS --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
                     --case ${PROJECT_SOURCE_DIR}/cases/sway_kanglee_coarse.yaml)
-foreach(mode xdmf restart signal)
+foreach(mode xdmf restart signal kill)
   add_test(NAME regression-np2-output-${mode}
            COMMAND ${MPS_OUTPUT_CHECK} ${mode} ${MPS_OUTPUT_ARGS} --out ${RUN_DIR}/output_${mode})
   set_tests_properties(regression-np2-output-${mode} PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
