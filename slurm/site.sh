@@ -60,8 +60,8 @@ mpslosh_time_left() {
 # mpslosh_launch ARGS...: runs $MPSLOSH_EXE ARGS on the job's tasks through the launcher. It sends
 # SIGUSR1 MPSLOSH_STOP_MARGIN s before the time limit (mpslosh then writes a checkpoint and stops
 # with "completed": false) and passes SIGUSR1 and SIGTERM that reach the batch shell on to the
-# ranks (`scancel --batch --signal=USR1 JOB`, or a site's `--signal=B:USR1@N`). Returns the
-# launcher's exit status.
+# ranks as SIGUSR1 (`scancel --batch --signal=USR1 JOB`, or a site's `--signal=B:USR1@N`).
+# Returns the launcher's exit status.
 mpslosh_launch() {
   local -a launcher
   case "$MPSLOSH_LAUNCHER" in
@@ -89,7 +89,11 @@ mpslosh_launch() {
   # shellcheck disable=SC2064
   trap "echo 'mpslosh job: SIGUSR1 reached the batch shell; passed on'; kill -USR1 $pid 2>/dev/null" USR1
   # shellcheck disable=SC2064
-  trap "echo 'mpslosh job: SIGTERM reached the batch shell; passed on'; kill -TERM $pid 2>/dev/null" TERM
+  # SIGTERM goes on as SIGUSR1, which mpslosh takes the same way: Open MPI's mpirun forwards
+  # SIGUSR1 at once, but holds a SIGTERM for odls_base_sigkill_timeout (1 s) before it passes it
+  # on and kills the ranks another timeout later, so a step longer than that would lose its
+  # checkpoint and mpirun would exit 1 (measured: README, "Checkpoint and restart")
+  trap "echo 'mpslosh job: SIGTERM reached the batch shell; passed on as SIGUSR1'; kill -USR1 $pid 2>/dev/null" TERM
   local status=0
   while :; do
     status=0
