@@ -1,8 +1,33 @@
 #include "mps/mps_operators.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mps {
+
+namespace {
+
+/// The inverse of m; false where m is (nearly) singular.
+bool invert(const Mat3 &m, Mat3 &inverse) {
+  const double det = m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                     m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+  const double scale = (m(0, 0) + m(1, 1) + m(2, 2)) / 3.0;
+  if (!(std::abs(det) > 1e-6 * scale * scale * scale)) return false; // (nearly) singular: too few neighbours around
+  const double f = 1.0 / det;
+  inverse(0, 0) = f * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1));
+  inverse(0, 1) = f * (m(0, 2) * m(2, 1) - m(0, 1) * m(2, 2));
+  inverse(0, 2) = f * (m(0, 1) * m(1, 2) - m(0, 2) * m(1, 1));
+  inverse(1, 0) = f * (m(1, 2) * m(2, 0) - m(1, 0) * m(2, 2));
+  inverse(1, 1) = f * (m(0, 0) * m(2, 2) - m(0, 2) * m(2, 0));
+  inverse(1, 2) = f * (m(0, 2) * m(1, 0) - m(0, 0) * m(1, 2));
+  inverse(2, 0) = f * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+  inverse(2, 1) = f * (m(0, 1) * m(2, 0) - m(0, 0) * m(2, 1));
+  inverse(2, 2) = f * (m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0));
+  return true;
+}
+
+
+} // namespace
 
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form)
     : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
@@ -59,6 +84,26 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
   auto pressureOf = [&](std::size_t j, const Vec3 &rij) {
     return kind[j] == ParticleKind::Dummy ? std::max(0.0, p[i] + dot(dummy_gradient, rij)) : p[j];
   };
+  if (m_gradient_form == GradientForm::Corrected) {
+    // Khayyer & Gotoh (2011): C_i sum_j (P_j - P_i) W r_ij / r^2 with the corrective matrix
+    // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set
+    Mat3 moment;
+    moment.a.fill(0.0);
+    Vec3 sum;
+    for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+      const std::size_t j = narrow.index[k];
+      const Vec3 rij = x[j] - x[i];
+      const double r2 = norm2(rij);
+      if (r2 <= 0 || r2 >= m_wg.re * m_wg.re) continue;
+      const double w = m_wg(std::sqrt(r2)) / r2;
+      sum += ((pressureOf(j, rij) - p[i]) * w) * rij;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
+    }
+    Mat3 corrective;
+    if (invert(moment, corrective)) return corrective * sum;
+    return (kDimension / m_reference.n0_gradient) * sum; // too few neighbours: eq. (5)'s D/n0 instead
+  }
   double base = p[i]; // eq. (5): P_i + P_j; Koshizuka's form: P_j - min_j P_j
   if (m_gradient_form == GradientForm::Minimum)
     for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {

@@ -65,7 +65,9 @@ public:
   double laplacianScale() const { return m_laplacian_scale; }
 
   /// <grad P>_i = D/n0 sum_j (P_j + P_i)/|r_ij|^2 (r_j - r_i) W(r_ij), eq. (5), over the narrow
-  /// row. Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
+  /// row (GradientForm::Conservative); P_j - min P (Minimum); or, for Corrected, Khayyer &
+  /// Gotoh's (2011) C_i sum_j (P_j - P_i) W r_ij / r^2 with C_i = (sum_j W r_ij (x) r_ij / r^2)^-1,
+  /// exact for a linear field on any particle set (eq. 5's D/n0 where C_i is singular). Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
   /// particle i along the expected pressure gradient, P_j = P_i + G_i . (r_j - r_i), with
   /// G_i = rho f_i (f_i the body force per unit mass): the quasi-static balance grad P = rho f,
   /// and never below zero (a dummy above the free surface carries no suction).

@@ -116,3 +116,43 @@ TEST_CASE("collision model removes the approaching part of the relative velocity
   u[1] = {2.0, 0, 0}; // separating: no change
   CHECK(ops.collisionChange(x, u, kind, list.narrow, 0, model, change) == 0);
 }
+
+TEST_CASE("on a disordered particle set only the corrected gradient is exact for a linear field", "[gradient]") {
+  // the lattice block with every point moved by up to 0.2 l0 (a fixed pseudo-random pattern):
+  // Khayyer & Gotoh's corrective matrix recovers the gradient to round-off; eq. (5) with
+  // P_i + P_j does not (an error of order zero), which shows the test can tell them apart
+  std::size_t c = 0;
+  std::vector<Vec3> x = test::latticeBlock(l0, 4, c);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] += (0.2 * l0) * Vec3{std::sin(12.9898 * i), std::cos(78.233 * i), std::sin(37.719 * i + 0.5)};
+  const NeighborList list = test::neighborsOf(x, re_l, re_g);
+  std::vector<double> p(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) p[i] = 1000.0 + 3000 * x[i].x - 2000 * x[i].y + 500 * x[i].z;
+  const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
+  const Vec3 exact{3000.0, -2000.0, 500.0};
+  double corrected_error = 0, paper_error = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (norm(x[i] - x[c]) > 1.5 * l0) continue; // interior points: full neighbourhoods
+    const Vec3 corrected =
+        MpsOperators(l0, re_g, re_l, GradientForm::Corrected).pressureGradient(x, p, kind, list.narrow, i, Vec3{});
+    const Vec3 paper =
+        MpsOperators(l0, re_g, re_l, GradientForm::Conservative).pressureGradient(x, p, kind, list.narrow, i, Vec3{});
+    corrected_error = std::max(corrected_error, norm(corrected - exact) / norm(exact));
+    paper_error = std::max(paper_error, norm(paper - exact) / norm(exact));
+  }
+  INFO("largest relative error: corrected " << corrected_error << ", eq. (5) " << paper_error);
+  CHECK(corrected_error < 1e-10);
+  CHECK(paper_error > 0.05);
+}
+
+TEST_CASE("the corrected gradient is exact on the regular lattice too", "[gradient]") {
+  const LatticeBlock block(4);
+  std::vector<double> p(block.x.size());
+  for (std::size_t i = 0; i < block.x.size(); ++i) p[i] = 200 * block.x[i].x + 700 * block.x[i].z;
+  const std::vector<ParticleKind> kind(block.x.size(), ParticleKind::Fluid);
+  const Vec3 g = MpsOperators(l0, re_g, re_l, GradientForm::Corrected)
+                     .pressureGradient(block.x, p, kind, block.list.narrow, block.c, Vec3{});
+  CHECK(g.x == Approx(200.0).epsilon(1e-10));
+  CHECK(g.y == Approx(0.0).margin(1e-8));
+  CHECK(g.z == Approx(700.0).epsilon(1e-10));
+}
