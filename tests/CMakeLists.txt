@@ -14,3 +14,10 @@ add_subdirectory(unit)
 add_subdirectory(mpi)
 add_subdirectory(regression)
 add_subdirectory(slurm)
+
+# README.md's table of case keys is generated from the key table (src/config/case_key.cpp) by
+# `mpslosh -print_case_keys markdown` and must equal it (--update rewrites it).
+add_test(NAME readme-case-keys
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/check_readme_keys.py
+                 --exe $<TARGET_FILE:mpslosh> --readme ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(readme-case-keys PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")

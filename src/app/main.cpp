@@ -1,10 +1,12 @@
 // mpslosh: MPS simulation of liquid sloshing in a 3D rectangular tank under prescribed 6-DOF
 // motion. Usage: mpirun -np N mpslosh CASE.yaml [-key value ...]
+//        mpslosh -print_case_keys markdown   (the README's table of case keys)
 //
 // main() owns MPI and PETSc start-up and shutdown and the error policy (ARCHITECTURE.md):
 // an mps::Error is thrown on every rank alike, printed once by rank 0, and ends the run with
 // exit status 1; any other exception is taken as rank-local and aborts all ranks.
 #include "config/case_config.hpp"
+#include "config/case_key.hpp"
 #include "config/yaml_precheck.hpp"
 #include "core/communicator.hpp"
 #include "core/error.hpp"
@@ -22,7 +24,8 @@ namespace {
 
 const char *const kUsage = "usage: mpirun -np N mpslosh CASE.yaml [-key value ...]\n"
                            "  every case key can be overridden as -section_key value (e.g. -time_end 2);\n"
-                           "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see README.md\n";
+                           "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see README.md\n"
+                           "       mpslosh -print_case_keys markdown   prints the table of case keys\n";
 
 void printOnce(int rank, const std::string &message) {
   if (rank == 0) {
@@ -38,6 +41,16 @@ std::vector<char *> petscArguments(int argc, char **argv, std::string &yaml_flag
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   return args;
+}
+
+/// -print_case_keys FORMAT: the key table, printed by rank 0 (no PETSc needed).
+int printCaseKeys(int rank, const std::string &format) {
+  if (format != "markdown") {
+    printOnce(rank, "mpslosh: error: -print_case_keys knows the format 'markdown', got '" + format + "'");
+    return 1;
+  }
+  if (rank == 0) std::fputs(mps::caseKeysMarkdown().c_str(), stdout);
+  return 0;
 }
 
 int run(const std::string &case_file, const mps::Communicator &comm) {
@@ -62,6 +75,11 @@ int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (argc >= 2 && std::strcmp(argv[1], "-print_case_keys") == 0) {
+    const int status = printCaseKeys(rank, argc > 2 ? argv[2] : "markdown");
+    MPI_Finalize();
+    return status;
+  }
   if (argc < 2 || argv[1][0] == '-') {
     printOnce(rank, std::string("mpslosh: error: no case file given\n") + kUsage);
     MPI_Finalize();

@@ -1,10 +1,11 @@
 #include "config/case_config.hpp"
 
-#include "config/case_schema.hpp"
+#include "config/case_key.hpp"
 #include "config/option_reader.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -12,8 +13,6 @@
 namespace mps {
 
 namespace {
-
-constexpr double kDegree = M_PI / 180.0;
 
 static_assert(kDofCount == 6, "kMotionColumnNames lists the six DOFs");
 const char *const *const kDofNames = kMotionColumnNames;
@@ -35,61 +34,104 @@ std::string str(double v) {
   return s.str();
 }
 
-void readTankAndFluid(const OptionReader &in, CaseConfig &c) {
-  c.tank_size = {in.real("tank.length"), in.real("tank.width"), in.real("tank.height")};
-  require(c.tank_size.x > 0, "tank.length must be positive, got " + str(c.tank_size.x));
-  require(c.tank_size.y > 0, "tank.width must be positive, got " + str(c.tank_size.y));
-  require(c.tank_size.z > 0, "tank.height must be positive, got " + str(c.tank_size.z));
+std::string unitSuffix(const CaseKey &key) {
+  const bool interval = std::isfinite(key.range.low) && std::isfinite(key.range.high);
+  return interval && key.unit != "-" ? " " + key.unit : "";
+}
 
+/// "'wall' (wetted ...) or 'sphere' (every ...)"
+std::string choiceList(const CaseKey &key) {
+  std::string out;
+  for (std::size_t i = 0; i < key.choices.size(); ++i) {
+    const Choice &c = key.choices[i];
+    out += (i == 0 ? "" : i + 1 == key.choices.size() ? " or " : ", ") + ("'" + c.name + "'") +
+           (c.meaning.empty() ? "" : " (" + c.meaning + ")");
+  }
+  return out;
+}
+
+bool isChoice(const CaseKey &key, const std::string &word) {
+  return std::any_of(key.choices.begin(), key.choices.end(), [&](const Choice &c) { return c.name == word; });
+}
+
+/// A given key's value (user units), parsed by its type and checked against its range or choices.
+KeyValue readValue(const OptionReader &in, const CaseKey &key) {
+  switch (key.type) {
+  case KeyType::Real:
+  case KeyType::Integer: {
+    const double v = key.type == KeyType::Integer ? static_cast<double>(in.integer(key.name)) : in.real(key.name);
+    require(key.range.contains(v), key.name + " " + key.range.requirement() + unitSuffix(key) + ", got " + str(v));
+    return v;
+  }
+  case KeyType::Boolean:
+    return in.boolean(key.name);
+  case KeyType::Choice: {
+    const std::string word = in.string(key.name);
+    require(isChoice(key, word), key.name + " must be " + choiceList(key) + ", got '" + word + "'");
+    return word;
+  }
+  case KeyType::Text:
+    return in.string(key.name);
+  case KeyType::Reals:
+    return in.reals(key.name, key.count);
+  case KeyType::Names: {
+    const std::vector<std::string> words = in.words(key.name);
+    for (const std::string &word : words)
+      require(isChoice(key, word), key.name + ": unknown value '" + word + "' (known: " + choiceList(key) + ")");
+    return words;
+  }
+  }
+  throw ConfigError("key '" + key.name + "' has no type");
+}
+
+/// Every plain key of the table, in table order: its given value, else its default, else its
+/// derived value (which sees the keys above it); a missing required key is an error.
+void readTableKeys(const OptionReader &in, CaseConfig &c) {
+  for (const CaseKey &key : caseKeys()) {
+    if (key.isPattern()) continue;
+    if (in.has(key.name)) {
+      const KeyValue value = readValue(in, key);
+      if (key.store) key.store(c, value);
+    } else if (key.required) {
+      throw ConfigError("missing required key '" + key.name + "'");
+    } else if (key.fallback && key.store) {
+      key.store(c, *key.fallback);
+    } else if (key.derive) {
+      key.derive(c);
+    }
+  }
+}
+
+/// fluid.depth or fluid.box (one of them), inside the tank.
+void readFluid(const OptionReader &in, CaseConfig &c) {
   const bool has_depth = in.has("fluid.depth"), has_box = in.has("fluid.box");
   require(has_depth != has_box, has_depth ? "give fluid.depth or fluid.box, not both"
                                           : "missing required key 'fluid.depth' (or 'fluid.box')");
   if (has_depth) {
     const double depth = in.real("fluid.depth");
-    require(depth > 0, "fluid.depth must be positive, got " + str(depth));
     require(depth <= c.tank_size.z, "fluid.depth " + str(depth) + " exceeds tank.height " + str(c.tank_size.z));
     require(depth < c.tank_size.z, "fluid.depth " + str(depth) + " fills the tank: a free surface is needed "
                                    "(the PPE has no pressure reference without one)");
     c.fluid_lo = {0, 0, 0};
     c.fluid_hi = {c.tank_size.x, c.tank_size.y, depth};
-  } else {
-    const auto b = in.reals("fluid.box", 6);
-    c.fluid_lo = {b[0], b[1], b[2]};
-    c.fluid_hi = {b[3], b[4], b[5]};
-    for (int d = 0; d < 3; ++d) {
-      require(c.fluid_lo[d] < c.fluid_hi[d], "fluid.box is empty: x0, y0, z0 must be below x1, y1, z1");
-      require(c.fluid_lo[d] >= 0 && c.fluid_hi[d] <= c.tank_size[d] * (1 + 1e-12),
-              "fluid.box [" + str(c.fluid_lo[d]) + ", " + str(c.fluid_hi[d]) + "] along " + "xyz"[d] +
-                  " lies outside the tank [0, " + str(c.tank_size[d]) + "]");
-    }
+    return;
   }
-  c.density = in.real("fluid.density", 1000.0);
-  c.viscosity = in.real("fluid.viscosity", 1.0e-6);
-  c.gravity = in.real("gravity", 9.81);
-  require(c.density > 0, "fluid.density must be positive, got " + str(c.density));
-  require(c.viscosity >= 0, "fluid.viscosity must not be negative, got " + str(c.viscosity));
-  require(c.gravity >= 0, "gravity must not be negative, got " + str(c.gravity));
+  for (int d = 0; d < 3; ++d) {
+    require(c.fluid_lo[d] < c.fluid_hi[d], "fluid.box is empty: x0, y0, z0 must be below x1, y1, z1");
+    require(c.fluid_lo[d] >= 0 && c.fluid_hi[d] <= c.tank_size[d] * (1 + 1e-12),
+            "fluid.box [" + str(c.fluid_lo[d]) + ", " + str(c.fluid_hi[d]) + "] along " + "xyz"[d] +
+                " lies outside the tank [0, " + str(c.tank_size[d]) + "]");
+  }
 }
 
-void readParticlesAndTime(const OptionReader &in, CaseConfig &c) {
-  c.spacing = in.real("particles.spacing");
-  require(c.spacing > 0, "particles.spacing must be positive, got " + str(c.spacing));
+void checkSpacingAndTime(const CaseConfig &c) {
   const double smallest = std::fmin(c.tank_size.x, std::fmin(c.tank_size.y, c.tank_size.z));
   require(c.spacing <= smallest / 4, "particles.spacing " + str(c.spacing) +
                                          " is too coarse: the smallest tank side holds fewer than 4 particles");
   for (int d = 0; d < 3; ++d)
     require(c.fluid_hi[d] - c.fluid_lo[d] >= c.spacing * (1 - 1e-9),
             std::string("the fluid is thinner than one particle spacing along ") + "xyz"[d]);
-  c.skin = in.real("particles.skin", 0.5);
-  require(c.skin > 0 && c.skin <= 2, "particles.skin must lie in (0, 2] (units of l0), got " + str(c.skin));
-
-  c.time_end = in.real("time.end");
-  c.dt = in.real("time.dt");
-  require(c.time_end > 0, "time.end must be positive, got " + str(c.time_end));
-  require(c.dt > 0, "time.dt must be positive, got " + str(c.dt));
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
-  c.courant = in.real("time.courant", c.courant);
-  require(c.courant >= 0 && c.courant <= 0.5, "time.courant must lie in [0, 0.5] (0: fixed dt), got " + str(c.courant));
 }
 
 /// motion.file as given: relative to the case file's folder unless absolute.
@@ -101,7 +143,7 @@ std::string motionFilePath(const std::string &given, const std::string &case_fil
 
 /// Reads motion.file and checks that it covers the run and that no DOF is given twice.
 void readMotionFile(const OptionReader &in, CaseConfig &c) {
-  const std::string path = motionFilePath(in.string("motion.file", ""), c.case_file);
+  const std::string path = motionFilePath(in.string("motion.file"), c.case_file);
   c.motion.table = readMotionTable(path);
   const MotionTable &t = c.motion.table;
   require(t.firstTime() <= 0.0, "motion.file " + path + " starts at t = " + str(t.firstTime()) +
@@ -115,19 +157,10 @@ void readMotionFile(const OptionReader &in, CaseConfig &c) {
 }
 
 void readMotion(const OptionReader &in, CaseConfig &c) {
-  const double default_omega = in.real("motion.omega", 0.0);
-  require(default_omega >= 0, "motion.omega must not be negative, got " + str(default_omega));
-  c.motion.center = in.has("motion.center") ? in.vec3("motion.center") : 0.5 * c.tank_size;
   for (int d = 0; d < kDofCount; ++d) {
     const std::string base = std::string("motion.") + kDofNames[d];
-    const double unit = d < 3 ? 1.0 : kDegree;
-    DofMotion &m = c.motion.dof[d];
-    m.amplitude = in.real(base + ".amplitude", 0.0) * unit;
-    m.omega = in.real(base + ".omega", default_omega);
-    m.phase = in.real(base + ".phase", 0.0) * kDegree;
-    require(m.omega >= 0, base + ".omega must not be negative, got " + str(m.omega));
-    if (m.amplitude != 0.0)
-      require(m.omega > 0, base + ".amplitude is set but no omega: give " + base + ".omega or motion.omega");
+    if (c.motion.dof[d].amplitude != 0.0)
+      require(c.motion.dof[d].omega > 0, base + ".amplitude is set but no omega: give " + base + ".omega or motion.omega");
   }
   if (in.has("motion.file")) readMotionFile(in, c);
 }
@@ -157,24 +190,6 @@ void requireWallProbes(const CaseConfig &c) {
   }
 }
 
-/// "velocity, pressure" (YAML list flattened by PETSc) as names, each checked.
-std::vector<std::string> fieldList(const std::string &text) {
-  static const char *known[] = {"velocity", "pressure", "number_density", "kind", "owner", "id"};
-  std::vector<std::string> fields;
-  std::string item;
-  std::istringstream s(text);
-  while (std::getline(s, item, ',')) {
-    item.erase(0, item.find_first_not_of(" []"));
-    item.erase(item.find_last_not_of(" []") + 1);
-    if (item.empty() || item == "position") continue;
-    require(std::find(std::begin(known), std::end(known), item) != std::end(known),
-            "output.fields: unknown field '" + item + "' (known: position, velocity, pressure, number_density, kind, "
-            "owner, id)");
-    fields.push_back(item);
-  }
-  return fields;
-}
-
 void readGauges(const OptionReader &in, CaseConfig &c) {
   for (const std::string &name : in.namesInSection("gauges")) {
     const std::string gauge_name = name.substr(std::string("gauges_").size());
@@ -187,73 +202,95 @@ void readGauges(const OptionReader &in, CaseConfig &c) {
   }
 }
 
-void readOutputAndMps(const OptionReader &in, CaseConfig &c) {
-  c.output_dir = in.string("output.dir", "out/" + c.case_name);
-  c.output_every = in.real("output.every", 0.0);
-  c.probe_every = in.real("output.probe_every", 0.0);
-  c.output_fields = fieldList(in.string("output.fields", "velocity,pressure,number_density,kind,owner,id"));
-  c.checkpoint_every = in.real("output.checkpoint_every", 0.0);
-  c.checkpoint_keep = in.integer("output.checkpoint_keep", 2);
-  c.checkpoint_wall_minutes = in.real("output.checkpoint_wall_minutes", 30.0);
-  require(c.checkpoint_wall_minutes >= 0,
-          "output.checkpoint_wall_minutes must not be negative, got " + str(c.checkpoint_wall_minutes));
-  c.restart = in.string("restart", "");
-  c.force = in.has("force");
-  require(c.checkpoint_every >= 0, "output.checkpoint_every must not be negative, got " + str(c.checkpoint_every));
-  require(c.checkpoint_keep >= 1, "output.checkpoint_keep must be at least 1");
-  c.probe_radius = in.real("output.probe_radius", 2.1);
-  c.probe_footprint = in.real("output.probe_footprint", 1.0);
-  const std::string probe_mode = in.string("output.probe_mode", "wall");
-  require(probe_mode == "wall" || probe_mode == "sphere",
-          "output.probe_mode must be 'wall' (wetted wall particles in the sensor's footprint) or 'sphere' (every "
-          "particle within output.probe_radius), got '" + probe_mode + "'");
-  c.probe_mode = probe_mode == "sphere" ? ProbeMode::Sphere : ProbeMode::Wall;
-  c.progress_every = in.integer("output.progress_every", 0);
-  require(c.output_every >= 0, "output.every must not be negative, got " + str(c.output_every));
-  require(c.probe_every >= 0, "output.probe_every must not be negative, got " + str(c.probe_every));
-  require(c.probe_radius > 0, "output.probe_radius must be positive, got " + str(c.probe_radius));
-  require(c.probe_footprint > 0, "output.probe_footprint must be positive, got " + str(c.probe_footprint));
-  require(c.progress_every >= 0, "output.progress_every must not be negative");
-
-  MpsParameters &m = c.mps;
-  m.re_gradient = in.real("mps.re_gradient", m.re_gradient);
-  m.re_laplacian = in.real("mps.re_laplacian", m.re_laplacian);
-  m.gamma = in.real("mps.gamma", m.gamma);
-  m.density_time_scale = in.real("mps.density_time_scale", m.density_time_scale);
-  m.surface_low = in.real("mps.surface_low", m.surface_low);
-  m.surface_high = in.real("mps.surface_high", m.surface_high);
-  m.surface_asymmetry = in.real("mps.surface_asymmetry", m.surface_asymmetry);
-  const std::string form = in.string("mps.gradient", "conservative");
-  require(form == "conservative" || form == "minimum",
-          "mps.gradient must be 'conservative' (eq. 5, P_i + P_j) or 'minimum' (P_j - min P), got '" + form + "'");
-  m.gradient_form = form == "minimum" ? GradientForm::Minimum : GradientForm::Conservative;
-  m.collision_distance = in.real("mps.collision_distance", m.collision_distance);
-  m.collision_restitution = in.real("mps.collision_restitution", m.collision_restitution);
-  require(m.collision_distance >= 0 && m.collision_distance < 1, "mps.collision_distance must lie in [0, 1) l0");
-  require(m.collision_restitution >= 0 && m.collision_restitution <= 1, "mps.collision_restitution must lie in [0, 1]");
-  m.clamp_negative_pressure = in.boolean("mps.clamp_negative_pressure", m.clamp_negative_pressure);
-  require(m.re_gradient > 1.0 && m.re_gradient < 6.0, "mps.re_gradient must lie in (1, 6) l0, got " + str(m.re_gradient));
-  require(m.re_laplacian >= m.re_gradient && m.re_laplacian < 8.0,
-          "mps.re_laplacian must lie in [re_gradient, 8) l0, got " + str(m.re_laplacian));
-  require(m.gamma >= 0 && m.gamma <= 1, "mps.gamma must lie in [0, 1], got " + str(m.gamma));
-  require(m.density_time_scale >= 0, "mps.density_time_scale must not be negative (0: time.dt), got " +
-                                         str(m.density_time_scale));
-  require(m.surface_low > 0 && m.surface_low <= m.surface_high && m.surface_high <= 1.0,
-          "need 0 < mps.surface_low <= mps.surface_high <= 1");
-  require(m.surface_asymmetry > 0, "mps.surface_asymmetry must be positive");
+/// The ppe.* options as given, for case_resolved.yaml (PETSc's KSP reads them itself).
+void readSolverOptions(const OptionReader &in, CaseConfig &c) {
+  for (const std::string &name : in.namesInSection("ppe"))
+    c.solver_options.push_back({name.substr(std::string("ppe_").size()), in.text(name).value_or("")});
 }
 
-void readParallel(const OptionReader &in, CaseConfig &c) {
-  BalanceSettings &b = c.balance;
-  const std::string partitioner = in.string("parallel.partitioner", "metis");
-  require(partitioner == "metis" || partitioner == "slabs",
-          "parallel.partitioner must be 'metis' or 'slabs', got '" + partitioner + "'");
-  b.partitioner = partitioner == "slabs" ? Partitioner::Slabs : Partitioner::Metis;
-  b.threshold = in.real("parallel.rebalance_threshold", b.threshold);
-  b.interval = in.integer("parallel.rebalance_interval", static_cast<int>(b.interval));
-  require(b.threshold == 0 || b.threshold > 1, "parallel.rebalance_threshold must be 0 (never) or above 1, got " +
-                                                   str(b.threshold));
-  require(b.interval >= 1, "parallel.rebalance_interval must be at least 1 step");
+/// Checks between mps keys (each key's own range is the key table's).
+void checkMps(const MpsParameters &m) {
+  require(m.re_laplacian >= m.re_gradient,
+          "mps.re_laplacian must lie in [re_gradient, 8) l0, got " + str(m.re_laplacian));
+  require(m.surface_low <= m.surface_high, "need 0 < mps.surface_low <= mps.surface_high <= 1");
+}
+
+/// Options of the command line only, no case keys.
+void readCommandLine(const OptionReader &in, CaseConfig &c) {
+  c.restart = in.string("restart", "");
+  c.force = in.has("force");
+}
+
+/// An ordered map of the resolved values: section -> key -> value, or key -> {member: value}.
+struct YamlEntry {
+  std::string name, value;
+  std::vector<std::pair<std::string, std::string>> members; ///< a flow map (motion.surge: {amplitude: ...})
+};
+struct YamlSection {
+  std::string name, value; ///< value: a top-level scalar (gravity)
+  std::vector<YamlEntry> entries;
+};
+
+template <class T> T &findOrAdd(std::vector<T> &items, const std::string &name) {
+  for (T &item : items)
+    if (item.name == name) return item;
+  items.push_back({name, "", {}});
+  return items.back();
+}
+
+std::string yamlText(const KeyValue &value) {
+  const std::string text = formatValue(value);
+  return text.empty() ? "\"\"" : text;
+}
+
+std::string yamlOf(const std::vector<KeyedValue> &values) {
+  std::vector<YamlSection> sections;
+  for (const KeyedValue &v : values) {
+    const auto first = v.key.find('.');
+    YamlSection &section = findOrAdd(sections, v.key.substr(0, first));
+    if (first == std::string::npos) {
+      section.value = yamlText(v.value);
+      continue;
+    }
+    const std::string rest = v.key.substr(first + 1);
+    const auto second = rest.find('.');
+    YamlEntry &entry = findOrAdd(section.entries, rest.substr(0, second));
+    if (second == std::string::npos)
+      entry.value = yamlText(v.value);
+    else
+      entry.members.push_back({rest.substr(second + 1), yamlText(v.value)});
+  }
+  std::ostringstream y;
+  for (const YamlSection &s : sections) {
+    if (s.entries.empty()) {
+      y << s.name << ": " << s.value << "\n";
+      continue;
+    }
+    y << s.name << ":\n";
+    for (const YamlEntry &e : s.entries) {
+      y << "  " << e.name << ": ";
+      if (e.members.empty()) y << e.value;
+      for (std::size_t i = 0; i < e.members.size(); ++i)
+        y << (i == 0 ? "{" : ", ") << e.members[i].first << ": " << e.members[i].second << (i + 1 == e.members.size() ? "}" : "");
+      y << "\n";
+    }
+  }
+  return y.str();
+}
+
+std::string lower(std::string s) {
+  for (char &ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+/// The solver's settings in effect, then every other ppe option given (PETSc option names ignore case).
+std::vector<SolverOption> solverOptionsInEffect(const CaseConfig &c, const std::vector<SolverOption> &settings) {
+  std::vector<SolverOption> out = settings;
+  for (const SolverOption &given : c.solver_options) {
+    const bool known = std::any_of(out.begin(), out.end(), [&](const SolverOption &o) { return lower(o.name) == lower(given.name); });
+    if (!known) out.push_back(given);
+  }
+  return out;
 }
 
 } // namespace
@@ -271,19 +308,28 @@ bool MotionConfig::rotates() const {
 
 long CaseConfig::stepCount() const { return static_cast<long>(std::ceil(time_end / dt - 1e-9)); }
 
+CaseConfig defaultCaseConfig() {
+  CaseConfig c;
+  for (const CaseKey &key : caseKeys())
+    if (key.fallback && key.store) key.store(c, *key.fallback);
+  return c;
+}
+
 CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
   const OptionReader in(options);
   CaseConfig c;
   c.case_file = case_file;
   c.case_name = baseName(case_file);
-  readTankAndFluid(in, c);
-  readParticlesAndTime(in, c);
+  readTableKeys(in, c);
+  readFluid(in, c);
+  checkSpacingAndTime(c);
   readMotion(in, c);
   readProbes(in, c);
   readGauges(in, c);
-  readOutputAndMps(in, c);
   requireWallProbes(c);
-  readParallel(in, c);
+  checkMps(c.mps);
+  readSolverOptions(in, c);
+  readCommandLine(in, c);
   return c;
 }
 
@@ -293,57 +339,13 @@ void rejectUnknownCaseOptions(PetscOptions options) {
       throw ConfigError("unknown option -" + name + " (see the case-file keys in README.md)");
 }
 
-std::string toYaml(const CaseConfig &c) {
-  std::ostringstream y;
-  y.precision(12);
-  auto v3 = [](const Vec3 &v) {
-    std::ostringstream s;
-    s.precision(12);
-    s << "[" << v.x << ", " << v.y << ", " << v.z << "]";
-    return s.str();
-  };
-  y << "# resolved configuration of " << c.case_file << " (every value, defaults included)\n";
-  y << "tank: {length: " << c.tank_size.x << ", width: " << c.tank_size.y << ", height: " << c.tank_size.z << "}\n";
-  y << "fluid:\n  box: [" << c.fluid_lo.x << ", " << c.fluid_lo.y << ", " << c.fluid_lo.z << ", " << c.fluid_hi.x
-    << ", " << c.fluid_hi.y << ", " << c.fluid_hi.z << "]\n  density: " << c.density
-    << "\n  viscosity: " << c.viscosity << "\n";
-  y << "gravity: " << c.gravity << "\n";
-  y << "particles: {spacing: " << c.spacing << ", skin: " << c.skin << "}\n";
-  y << "time: {end: " << c.time_end << ", dt: " << c.dt << ", courant: " << c.courant << "}\n";
-  y << "motion:\n  center: " << v3(c.motion.center) << "\n";
-  if (!c.motion.table.empty()) y << "  file: " << std::filesystem::absolute(c.motion.table.path).string() << "\n";
-  for (int d = 0; d < kDofCount; ++d) {
-    if (c.motion.fromTable(d)) continue; // from motion.file
-    const DofMotion &m = c.motion.dof[d];
-    const double unit = d < 3 ? 1.0 : kDegree;
-    y << "  " << kDofNames[d] << ": {amplitude: " << m.amplitude / unit << ", omega: " << m.omega
-      << ", phase: " << m.phase / kDegree << "}\n";
-  }
-  if (!c.probes.empty()) {
-    y << "probes:\n";
-    for (const Probe &p : c.probes) y << "  " << p.name << ": " << v3(p.position) << "\n";
-  }
-  if (!c.gauges.empty()) {
-    y << "gauges:\n";
-    for (const Gauge &g : c.gauges) y << "  " << g.name << ": [" << g.x << ", " << g.y << "]\n";
-  }
-  std::string fields = "position";
-  for (const std::string &f : c.output_fields) fields += ", " + f;
-  y << "output: {dir: " << c.output_dir << ", every: " << c.output_every << ", fields: [" << fields
-    << "], checkpoint_every: " << c.checkpoint_every << ", checkpoint_keep: " << c.checkpoint_keep
-    << ", checkpoint_wall_minutes: " << c.checkpoint_wall_minutes
-    << ", probe_every: " << c.probe_every
-    << ", probe_mode: " << (c.probe_mode == ProbeMode::Sphere ? "sphere" : "wall")
-    << ", probe_footprint: " << c.probe_footprint << ", probe_radius: " << c.probe_radius << ", progress_every: " << c.progress_every << "}\n";
-  y << "mps: {re_gradient: " << c.mps.re_gradient << ", re_laplacian: " << c.mps.re_laplacian
-    << ", gamma: " << c.mps.gamma << ", density_time_scale: " << c.mps.density_time_scale << ", surface_low: " << c.mps.surface_low << ", surface_high: " << c.mps.surface_high
-    << ", surface_asymmetry: " << c.mps.surface_asymmetry
-    << ", collision_distance: " << c.mps.collision_distance << ", collision_restitution: " << c.mps.collision_restitution
-    << ", gradient: " << (c.mps.gradient_form == GradientForm::Minimum ? "minimum" : "conservative")
-    << ", clamp_negative_pressure: " << (c.mps.clamp_negative_pressure ? "true" : "false") << "}\n";
-  y << "parallel: {partitioner: " << (c.balance.partitioner == Partitioner::Slabs ? "slabs" : "metis")
-    << ", rebalance_threshold: " << c.balance.threshold << ", rebalance_interval: " << c.balance.interval << "}\n";
-  return y.str();
+std::string toYaml(const CaseConfig &c, const std::vector<SolverOption> &solver_settings) {
+  std::vector<KeyedValue> values;
+  for (const CaseKey &key : caseKeys())
+    if (key.load)
+      for (const KeyedValue &v : key.load(c)) values.push_back(v);
+  for (const SolverOption &o : solverOptionsInEffect(c, solver_settings)) values.push_back({"ppe." + o.name, o.value});
+  return "# resolved configuration of " + c.case_file + " (every value, defaults included)\n" + yamlOf(values);
 }
 
 } // namespace mps

@@ -1,7 +1,9 @@
 #pragma once
 // CaseConfig: everything a run needs from its case file and command line, read once at start-up,
 // validated, and then passed around as `const CaseConfig &` (never changed, never global).
-// Units are SI; angles are stored in radians (the case file gives degrees).
+// Units are SI; angles are stored in radians (the case file gives degrees). The defaults, ranges
+// and meanings of the case keys are in the key table (config/case_key.cpp), not here: a
+// CaseConfig that was not read is all zero (defaultCaseConfig() gives the defaults).
 #include "config/motion_table.hpp"
 #include "core/model_choices.hpp"
 #include "core/vec3.hpp"
@@ -28,8 +30,9 @@ struct DofMotion {
 /// then replaces the harmonic of that DOF (giving both for one DOF is an error).
 struct MotionConfig {
   std::array<DofMotion, kDofCount> dof{};
-  MotionTable table; ///< empty without motion.file
-  Vec3 center;       ///< rotation centre, tank frame
+  MotionTable table;  ///< empty without motion.file
+  Vec3 center;        ///< rotation centre, tank frame
+  double omega = 0.0; ///< motion.omega: the default omega of every DOF
   bool translates() const;
   bool rotates() const;
   bool fromTable(int dof) const { return !table.empty() && table.has(dof); }
@@ -52,19 +55,21 @@ struct Gauge {
   double x = 0.0, y = 0.0;
 };
 
+/// The mps.* keys (meanings and defaults in the key table).
 struct MpsParameters {
-  double re_gradient = 2.1;   ///< l0; number density, gradient, divergence, F (paper sec. 2.2)
-  double re_laplacian = 4.01; ///< l0; Laplacian (paper sec. 2.2)
-  double gamma = 0.01;        ///< mixed-source blending, paper eq. 8
+  double re_gradient = 0.0;  ///< l0; number density, gradient, divergence, F (paper sec. 2.2)
+  double re_laplacian = 0.0; ///< l0; Laplacian (paper sec. 2.2)
+  double gamma = 0.0;        ///< mixed-source blending, paper eq. 8
   double density_time_scale = 0.0; ///< s; tau of eq. 8's density term (0: time.dt), fixed whatever dt a step takes
-  double surface_low = 0.8;   ///< n/n0 below which a particle is surface (paper sec. 2.5)
-  double surface_high = 0.97; ///< n/n0 at or above which a particle is interior
-  double surface_asymmetry = 0.9; ///< |F| threshold as a fraction of |F|0, paper eq. 11
-  GradientForm gradient_form = GradientForm::Conservative; ///< mps.gradient: conservative | minimum
-  double collision_distance = 0.5;    ///< l0; collision model (Lee et al. 2011); 0 = off
-  double collision_restitution = 0.2;
-  bool clamp_negative_pressure = true; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)
+  double surface_low = 0.0;  ///< n/n0 below which a particle is surface (paper sec. 2.5)
+  double surface_high = 0.0; ///< n/n0 at or above which a particle is interior
+  double surface_asymmetry = 0.0; ///< |F| threshold as a fraction of |F|0, paper eq. 11
+  GradientForm gradient_form = GradientForm::Conservative;
+  double collision_distance = 0.0; ///< l0; collision model (Lee et al. 2011); 0 = off
+  double collision_restitution = 0.0;
+  bool clamp_negative_pressure = false; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)
 };
+
 
 struct CaseConfig {
   std::string case_file; ///< path as given
@@ -72,16 +77,16 @@ struct CaseConfig {
 
   Vec3 tank_size;        ///< length (x), width (y), height (z)
   Vec3 fluid_lo, fluid_hi; ///< initial block of fluid, tank frame
-  double density = 1000.0;
-  double viscosity = 1.0e-6; ///< kinematic
-  double gravity = 9.81;
+  double density = 0.0;
+  double viscosity = 0.0; ///< kinematic
+  double gravity = 0.0;
 
   double spacing = 0.0; ///< l0
-  double skin = 0.5;    ///< l0
+  double skin = 0.0;    ///< l0
 
   double time_end = 0.0;
   double dt = 0.0;      ///< the time step, and its upper bound when the Courant limit applies
-  double courant = 0.2; ///< time.courant: dt <= courant l0 / max |u| (0: dt fixed)
+  double courant = 0.0; ///< time.courant: dt <= courant l0 / max |u| (0: dt fixed)
 
   MotionConfig motion;
   std::vector<Probe> probes;
@@ -91,21 +96,25 @@ struct CaseConfig {
   double output_every = 0.0;
   std::vector<std::string> output_fields; ///< besides position: velocity, pressure, number_density, kind, owner, id
   double checkpoint_every = 0.0;          ///< s; 0: only at the end and on SIGTERM/SIGUSR1
-  int checkpoint_keep = 2;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
-  double checkpoint_wall_minutes = 30.0;  ///< a checkpoint after this much wall time since the last (0: off)
+  int checkpoint_keep = 0;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
+  double checkpoint_wall_minutes = 0.0;   ///< a checkpoint after this much wall time since the last (0: off)
   std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
   bool force = false;                     ///< -force (command line only): a run from t = 0 may replace a finished one
   double probe_every = 0.0;
   ProbeMode probe_mode = ProbeMode::Wall;
-  double probe_footprint = 1.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)
-  double probe_radius = 2.1; ///< l0; radius of the averaging sphere (probe_mode sphere)
+  double probe_footprint = 0.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)
+  double probe_radius = 0.0;    ///< l0; radius of the averaging sphere (probe_mode sphere)
   int progress_every = 0;    ///< steps; 0: about 100 lines per run
 
   MpsParameters mps;
   BalanceSettings balance; ///< parallel.partitioner, parallel.rebalance_threshold, parallel.rebalance_interval
+  std::vector<SolverOption> solver_options; ///< the ppe.* options as given (case file and command line)
 
   long stepCount() const; ///< steps at the fixed dt (the Courant limit may need more)
 };
+
+/// Every key at its default (the key table's); required and derived keys stay zero (tests).
+CaseConfig defaultCaseConfig();
 
 /// Reads and validates the case from the options database (the case file already inserted).
 /// Throws ConfigError with a one-line message naming the key and the problem.
@@ -115,7 +124,9 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options = n
 /// (tank_, fluid_, ...) but is no known key: a misspelling is an error, not ignored.
 void rejectUnknownCaseOptions(PetscOptions options = nullptr);
 
-/// The resolved configuration as YAML (every value, defaults included), for the output folder.
-std::string toYaml(const CaseConfig &config);
+/// The resolved configuration as YAML (every value, defaults included), for the output folder;
+/// readable again as a case file. `solver_settings` (PressureSolver::settings(): the solver's
+/// options in effect) go to its ppe section, followed by every other ppe option given.
+std::string toYaml(const CaseConfig &config, const std::vector<SolverOption> &solver_settings = {});
 
 } // namespace mps

@@ -1,13 +1,14 @@
 #include "config/motion_table.hpp"
 
-#include "config/option_reader.hpp"
 #include "core/error.hpp"
 
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace mps {
@@ -28,6 +29,15 @@ std::vector<std::string> splitFields(const std::string &line) {
   std::vector<std::string> fields;
   for (std::string f; stream >> f;) fields.push_back(f);
   return fields;
+}
+
+/// A whole field as a finite double; nullopt if any character is left over.
+std::optional<double> parseReal(const std::string &text) {
+  if (text.empty()) return std::nullopt;
+  char *end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 bool isSkipped(const std::string &line) {

@@ -12,6 +12,8 @@ namespace mps {
 
 namespace {
 
+constexpr PetscInt kMostListItems = 64;
+
 std::string flatName(const std::string &key) {
   std::string flat = "-" + key;
   for (char &c : flat)
@@ -26,16 +28,23 @@ std::string trim(const std::string &s) {
   return s.substr(b, e - b);
 }
 
-} // namespace
-
-std::optional<double> parseReal(const std::string &text) {
-  const std::string t = trim(text);
-  if (t.empty()) return std::nullopt;
-  char *end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
+/// Runs a PETSc options query with PETSc's error printing off: a bad value is the user's
+/// error, reported by the caller in one line, not a PETSc traceback. True when it succeeded.
+template <class Query> bool quietly(Query query) {
+  throwOnPetscError(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), "PetscPushErrorHandler");
+  const PetscErrorCode code = query();
+  throwOnPetscError(PetscPopErrorHandler(), "PetscPopErrorHandler");
+  return code == 0;
 }
+
+/// PETSc also reads PETSC_DEFAULT, DECIDE, inf, nan and hex as numbers; a case key holds digits,
+/// signs, points and exponents only (and commas and blanks between the items of a list).
+bool looksNumeric(const std::string &text, bool list) {
+  const char *allowed = list ? "0123456789+-.eE, " : "0123456789+-.eE";
+  return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
+}
+
+} // namespace
 
 bool OptionReader::has(const std::string &key) const {
   PetscBool set = PETSC_FALSE;
@@ -55,59 +64,80 @@ std::optional<std::string> OptionReader::text(const std::string &key) const {
 double OptionReader::real(const std::string &key) const {
   const auto t = text(key);
   if (!t) throw ConfigError("missing required key '" + key + "'");
-  const auto v = parseReal(*t);
-  if (!v) throw ConfigError("key '" + key + "': '" + *t + "' is not a number");
-  return *v;
+  PetscReal value = 0;
+  PetscBool set = PETSC_FALSE;
+  const bool parsed =
+      quietly([&] { return PetscOptionsGetReal(m_options, nullptr, flatName(key).c_str(), &value, &set); });
+  if (!parsed || !set || !looksNumeric(*t, false) || !std::isfinite(value))
+    throw ConfigError("key '" + key + "': '" + *t + "' is not a number");
+  return value;
 }
 
-double OptionReader::real(const std::string &key, double fallback) const {
-  return has(key) ? real(key) : fallback;
-}
-
-int OptionReader::integer(const std::string &key, int fallback) const {
-  if (!has(key)) return fallback;
-  const double v = real(key);
+long OptionReader::integer(const std::string &key) const {
+  const double v = real(key); // PetscOptionsGetInt wraps a number beyond PetscInt silently
   if (v != std::floor(v) || std::fabs(v) > 2e9) throw ConfigError("key '" + key + "': expected a whole number");
-  return static_cast<int>(v);
+  return static_cast<long>(v);
 }
 
-bool OptionReader::boolean(const std::string &key, bool fallback) const {
+bool OptionReader::boolean(const std::string &key) const {
   const auto t = text(key);
-  if (!t) return fallback;
-  std::string v = trim(*t);
-  for (char &c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (v == "true" || v == "yes" || v == "on" || v == "1") return true;
-  if (v == "false" || v == "no" || v == "off" || v == "0") return false;
-  throw ConfigError("key '" + key + "': '" + *t + "' is not true or false");
+  if (!t) throw ConfigError("missing required key '" + key + "'");
+  PetscBool value = PETSC_FALSE, set = PETSC_FALSE;
+  if (!quietly([&] { return PetscOptionsGetBool(m_options, nullptr, flatName(key).c_str(), &value, &set); }))
+    throw ConfigError("key '" + key + "': '" + *t + "' is not true or false");
+  return value == PETSC_TRUE;
+}
+
+std::string OptionReader::string(const std::string &key) const {
+  const auto t = text(key);
+  if (!t) throw ConfigError("missing required key '" + key + "'");
+  if (t->empty()) throw ConfigError("key '" + key + "' is empty");
+  return *t;
 }
 
 std::string OptionReader::string(const std::string &key, const std::string &fallback) const {
-  const auto t = text(key);
-  if (!t) return fallback;
-  if (t->empty()) throw ConfigError("key '" + key + "' is empty");
-  return *t;
+  return has(key) ? string(key) : fallback;
 }
 
 std::vector<double> OptionReader::reals(const std::string &key, std::size_t count) const {
   const auto t = text(key);
   if (!t) throw ConfigError("missing required key '" + key + "'");
-  std::vector<double> values;
-  std::stringstream stream(*t);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    const auto v = parseReal(item);
-    if (!v) throw ConfigError("key '" + key + "': '" + trim(item) + "' is not a number");
-    values.push_back(*v);
-  }
-  if (values.size() != count)
+  PetscReal values[kMostListItems];
+  PetscInt n = kMostListItems;
+  PetscBool set = PETSC_FALSE;
+  const bool parsed =
+      quietly([&] { return PetscOptionsGetRealArray(m_options, nullptr, flatName(key).c_str(), values, &n, &set); });
+  if (!parsed || !looksNumeric(*t, true))
+    throw ConfigError("key '" + key + "': '" + *t + "' is not a list of numbers");
+  if (static_cast<std::size_t>(n) != count)
     throw ConfigError("key '" + key + "': expected a list of " + std::to_string(count) + " numbers, got " +
-                      std::to_string(values.size()));
-  return values;
+                      std::to_string(n));
+  for (PetscInt i = 0; i < n; ++i)
+    if (!std::isfinite(values[i])) throw ConfigError("key '" + key + "': '" + *t + "' is not a list of numbers");
+  return std::vector<double>(values, values + n);
 }
 
 Vec3 OptionReader::vec3(const std::string &key) const {
   const auto v = reals(key, 3);
   return {v[0], v[1], v[2]};
+}
+
+std::vector<std::string> OptionReader::words(const std::string &key) const {
+  if (!has(key)) throw ConfigError("missing required key '" + key + "'");
+  char *items[kMostListItems] = {nullptr};
+  PetscInt n = kMostListItems;
+  PetscBool set = PETSC_FALSE;
+  throwOnPetscError(PetscOptionsGetStringArray(m_options, nullptr, flatName(key).c_str(), items, &n, &set),
+                    "PetscOptionsGetStringArray");
+  std::vector<std::string> out;
+  for (PetscInt i = 0; i < n; ++i) {
+    std::string word = trim(items[i]);
+    word.erase(0, word.find_first_not_of("["));
+    word.erase(word.find_last_not_of("]") + 1);
+    if (!trim(word).empty()) out.push_back(trim(word));
+    PetscFree(items[i]);
+  }
+  return out;
 }
 
 std::vector<std::string> OptionReader::allNames() const {
@@ -116,8 +146,12 @@ std::vector<std::string> OptionReader::allNames() const {
   std::vector<std::string> names;
   std::stringstream stream(all ? all : "");
   std::string word;
-  while (stream >> word)
-    if (word.size() > 1 && word[0] == '-' && !parseReal(word)) names.push_back(word.substr(1));
+  while (stream >> word) {
+    char *end = nullptr;
+    std::strtod(word.c_str(), &end);
+    const bool number = end == word.c_str() + word.size(); // a negative value, not an option
+    if (word.size() > 1 && word[0] == '-' && !number) names.push_back(word.substr(1));
+  }
   PetscFree(all);
   return names;
 }

@@ -1,6 +1,6 @@
 #include "config/yaml_precheck.hpp"
 
-#include "config/case_schema.hpp"
+#include "config/case_key.hpp"
 #include "core/error.hpp"
 
 #include <yaml.h>

@@ -17,7 +17,7 @@ struct FlatYamlKey {
 /// error, a top level that is not a map, a list of maps, an alias, a duplicate key.
 std::vector<FlatYamlKey> flattenYamlKeys(const std::string &path);
 
-/// flattenYamlKeys() plus a check of every key against the case schema; throws ConfigError
+/// flattenYamlKeys() plus a check of every key against the key table; throws ConfigError
 /// "FILE:LINE: unknown key 'a.b'" for the first unknown one.
 void precheckCaseFile(const std::string &path);
 

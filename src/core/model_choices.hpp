@@ -1,5 +1,7 @@
 #pragma once
 // Model choices shared by the case configuration and the modules that implement them.
+#include <string>
+
 namespace mps {
 
 /// Which pair pressure the gradient model, eq. (5), sums: the paper's conservative P_j + P_i,
@@ -9,11 +11,19 @@ enum class GradientForm { Conservative, Minimum };
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };
 
-/// When the ranks are re-partitioned (parallel/load_balancer.hpp).
+/// When the ranks are re-partitioned (parallel/load_balancer.hpp); the defaults are the parallel.*
+/// keys' in config/case_key.cpp.
 struct BalanceSettings {
   Partitioner partitioner = Partitioner::Metis;
-  double threshold = 1.1; ///< repartition when max/mean work exceeds this; 0: never
-  long interval = 50;     ///< steps at least between two partitions
+  double threshold = 0.0; ///< repartition when max/mean work exceeds this; 0: never
+  long interval = 1;      ///< steps at least between two partitions
+};
+
+/// A PETSc option of the pressure solver without its "ppe_" prefix ("ksp_rtol") and its value:
+/// given in the case (ppe.*) or in effect in the solver (PressureSolver::settings()).
+struct SolverOption {
+  std::string name;
+  std::string value;
 };
 
 } // namespace mps

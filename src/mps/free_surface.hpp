@@ -4,7 +4,7 @@
 //   n < low n0                        -> surface (splashed or truncated neighbourhood);
 //   low n0 <= n < high n0 and |F| > asymmetry |F|0  -> surface (eq. 11);
 //   otherwise                         -> interior (pressure from the PPE).
-// The paper's values: low 0.8, high 0.97, asymmetry 0.9.
+// The values are the case's mps.surface_* keys (the paper's 0.8, 0.97, 0.9 by default).
 #include "core/vec3.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_set.hpp"
@@ -16,9 +16,9 @@ namespace mps {
 class MpsOperators;
 
 struct FreeSurfaceCriterion {
-  double low = 0.8;
-  double high = 0.97;
-  double asymmetry = 0.9;
+  double low = 0.0;
+  double high = 0.0;
+  double asymmetry = 0.0;
 
   /// \param n_ratio n_i / n0; \param f_ratio |F|_i / |F|0
   bool isSurface(double n_ratio, double f_ratio) const {

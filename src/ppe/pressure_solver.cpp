@@ -4,7 +4,9 @@
 #include "core/petsc_check.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
+#include <sstream>
 
 namespace mps {
 
@@ -26,6 +28,13 @@ PetscErrorCode setDefaultOption(const char *name, const char *value) {
   PetscCall(PetscOptionsHasName(nullptr, nullptr, name, &set));
   if (!set) PetscCall(PetscOptionsSetValue(nullptr, name, value));
   PetscFunctionReturn(0);
+}
+
+std::string numberText(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
 }
 
 } // namespace
@@ -61,6 +70,44 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
   PetscCheck(setup_every >= 1, m_comm.raw(), PETSC_ERR_ARG_OUTOFRANGE, "-ppe_setup_every must be at least 1");
   m_setup_every = static_cast<int>(setup_every);
+  PetscFunctionReturn(0);
+}
+
+std::vector<SolverOption> PressureSolver::settings() const {
+  std::vector<SolverOption> out;
+  throwOnPetscError(querySettings(out), "PressureSolver: querying the KSP");
+  return out;
+}
+
+PetscErrorCode PressureSolver::querySettings(std::vector<SolverOption> &out) const {
+  KSPType ksp_type;
+  PC pc;
+  PCType pc_type;
+  PetscReal rtol, abstol, divtol;
+  PetscInt max_it;
+  PetscBool nonzero;
+  PetscFunctionBeginUser;
+  PetscCall(KSPGetType(m_ksp, &ksp_type));
+  PetscCall(KSPGetTolerances(m_ksp, &rtol, &abstol, &divtol, &max_it));
+  PetscCall(KSPGetInitialGuessNonzero(m_ksp, &nonzero));
+  PetscCall(KSPGetPC(m_ksp, &pc));
+  PetscCall(PCGetType(pc, &pc_type));
+  out = {{"ksp_type", ksp_type},         {"ksp_rtol", numberText(rtol)},
+         {"ksp_atol", numberText(abstol)}, {"ksp_divtol", numberText(divtol)},
+         {"ksp_max_it", std::to_string(max_it)}, {"ksp_initial_guess_nonzero", nonzero ? "true" : "false"},
+         {"pc_type", pc_type}};
+  if (std::strcmp(pc_type, PCHYPRE) == 0) {
+    const char *hypre_type = nullptr;
+    PetscCall(PCHYPREGetType(pc, &hypre_type));
+    out.push_back({"pc_hypre_type", hypre_type ? hypre_type : ""});
+    for (const auto &option : kHypreDefaults) {
+      char value[256] = {0};
+      PetscBool set = PETSC_FALSE;
+      PetscCall(PetscOptionsGetString(nullptr, nullptr, option[0], value, sizeof value, &set));
+      if (set) out.push_back({option[0] + std::strlen("-ppe_"), value});
+    }
+  }
+  out.push_back({"setup_every", std::to_string(m_setup_every)});
   PetscFunctionReturn(0);
 }
 

@@ -16,6 +16,7 @@
 // and -ppe_pc_* option overrides these. Each solve starts from the particles' previous pressure.
 // -ppe_setup_every N (default 1) keeps the preconditioner of one step for N solves.
 #include "core/communicator.hpp"
+#include "core/model_choices.hpp"
 #include "mps/mps_operators.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_set.hpp"
@@ -51,6 +52,10 @@ public:
   /// the owned pressures. Throws SimulationError if the solver does not converge.
   PressureSolveReport solve(ParticleSet &particles, const NeighborRows &wide, const std::vector<double> &rhs);
 
+  /// The solver's options in effect (after -ppe_* options were applied), without the "ppe_"
+  /// prefix: KSP and PC type, tolerances, the BoomerAMG settings mpslosh chooses, setup_every.
+  std::vector<SolverOption> settings() const;
+
   /// The assembled matrix of the last solve (for tests); nullptr before the first.
   Mat matrix() const { return m_matrix; }
   /// Assembles without solving (tests).
@@ -58,6 +63,7 @@ public:
 
 private:
   PetscErrorCode createSolver();
+  PetscErrorCode querySettings(std::vector<SolverOption> &settings) const;
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborRows &wide);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, PressureSolveReport &report);
 

@@ -94,7 +94,8 @@ std::string writeWhole(const std::string &path, const std::string &text) {
 
 /// Checks and prepares the output folder before anything is computed: a run from t = 0 is
 /// refused in a folder that holds an earlier run (summary.json) unless -force is given; the
-/// folder must be creatable and writable (case_resolved.yaml is written into it); only then is
+/// folder must be creatable and writable (case_resolved.yaml is written into it, with the ppe
+/// options as given; writeResolvedCase adds the solver's settings once it exists); only then is
 /// an earlier run's field and checkpoint files removed (t = 0 only). A -restart continues in
 /// any folder, its own included.
 void prepareOutputFolder(const CaseConfig &config, const Communicator &comm) {
@@ -116,6 +117,14 @@ void prepareOutputFolder(const CaseConfig &config, const Communicator &comm) {
     }
   }
   if (comm.any(!problem.empty())) throw ConfigError(problem);
+}
+
+/// case_resolved.yaml with the pressure solver's options in effect (rank 0 writes, all throw).
+void writeResolvedCase(const CaseConfig &config, const std::vector<SolverOption> &solver_settings,
+                       const Communicator &comm) {
+  std::string failed;
+  if (comm.isRoot()) failed = writeWhole(config.output_dir + "/case_resolved.yaml", toYaml(config, solver_settings));
+  if (comm.any(!failed.empty())) throw Error(failed);
 }
 
 std::string clock(double seconds) {
@@ -300,6 +309,7 @@ public:
     m_totals.fluid = m_stepper.globalCount(ParticleKind::Fluid);
     m_totals.wall = m_stepper.globalCount(ParticleKind::Wall);
     m_totals.dummy = m_stepper.globalCount(ParticleKind::Dummy);
+    writeResolvedCase(config, m_stepper.solverSettings(), comm);
     if (config.output_every > 0) {
       m_writer = std::make_unique<FieldWriter>(config.output_dir, m_fields, m_stepper.operators().reference().n0_gradient,
                                                comm);

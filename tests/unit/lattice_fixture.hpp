@@ -13,8 +13,9 @@
 
 namespace mps::test {
 
+/// A 0.4 x 0.2 x 0.3 m tank, every other key at the key table's default.
 inline CaseConfig smallTank(double spacing = 0.01, double depth = 0.1) {
-  CaseConfig c;
+  CaseConfig c = defaultCaseConfig();
   c.tank_size = {0.4, 0.2, 0.3};
   c.fluid_lo = {0, 0, 0};
   c.fluid_hi = {0.4, 0.2, depth};
@@ -48,13 +49,19 @@ inline NeighborList neighborsOf(const std::vector<Vec3> &x, double wide, double 
   return list;
 }
 
+/// The free-surface thresholds of the mps.surface_* keys' defaults.
+inline FreeSurfaceCriterion defaultSurfaceCriterion() {
+  const MpsParameters m = defaultCaseConfig().mps;
+  return {m.surface_low, m.surface_high, m.surface_asymmetry};
+}
+
 /// Free-surface flags of all particles of a single-rank set, as TimeStepper sets them.
 inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const NeighborList &list,
                         const Vec3 &tank_size) {
   auto &surface = particles.surface();
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.isFluid(i))
-      surface[i] = classifyFluid(ops, FreeSurfaceCriterion{}, particles.position(), particles.kind(), list.narrow, i,
+      surface[i] = classifyFluid(ops, defaultSurfaceCriterion(), particles.position(), particles.kind(), list.narrow, i,
                                  tank_size).surface;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.kind()[i] == ParticleKind::Wall)

@@ -1,7 +1,7 @@
 // Case configuration: values read from the options database, and every kind of bad input
 // reported as a ConfigError that names the key and the problem.
 #include "config/case_config.hpp"
-#include "config/case_schema.hpp"
+#include "config/case_key.hpp"
 #include "config/yaml_precheck.hpp"
 #include "core/error.hpp"
 
@@ -9,6 +9,7 @@
 
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,17 +22,27 @@ namespace {
 const std::string kValid = "-tank_length 0.8 -tank_width 0.35 -tank_height 0.5 -fluid_depth 0.25 "
                            "-particles_spacing 0.025 -time_end 1 -time_dt 1e-3 ";
 
+/// A private options database, destroyed at the end of the scope.
+struct Database {
+  PetscOptions db = nullptr;
+  Database() { REQUIRE(PetscOptionsCreate(&db) == 0); }
+  ~Database() { PetscOptionsDestroy(&db); }
+};
+
 /// Reads a case from an options string in a private database.
 CaseConfig readFrom(const std::string &options, const std::string &case_file = "cases/test_case.yaml") {
-  PetscOptions db;
-  REQUIRE(PetscOptionsCreate(&db) == 0);
-  REQUIRE(PetscOptionsInsertString(db, options.c_str()) == 0);
-  struct Guard {
-    PetscOptions &db;
-    ~Guard() { PetscOptionsDestroy(&db); }
-  } guard{db};
-  rejectUnknownCaseOptions(db);
-  return readCaseConfig(case_file, db);
+  Database d;
+  REQUIRE(PetscOptionsInsertString(d.db, options.c_str()) == 0);
+  rejectUnknownCaseOptions(d.db);
+  return readCaseConfig(case_file, d.db);
+}
+
+/// Reads a case from YAML text (as PETSc's loader flattens a case file) in a private database.
+CaseConfig readYaml(const std::string &yaml, const std::string &case_file = "cases/test_case.yaml") {
+  Database d;
+  REQUIRE(PetscOptionsInsertStringYAML(d.db, yaml.c_str()) == 0);
+  rejectUnknownCaseOptions(d.db);
+  return readCaseConfig(case_file, d.db);
 }
 
 std::string errorOf(const std::string &options) {
@@ -166,4 +177,98 @@ TEST_CASE("wave gauges are read with their position and checked against the tank
   CHECK_THAT(errorOf(kValid + "-gauges_wall 0.1"), Catch::Contains("expected a list of 2 numbers"));
   CHECK(isKnownCaseKey("gauges_G1"));
   CHECK(isKnownCaseKey("motion_file"));
+}
+
+
+TEST_CASE("the key table: every default lies in its range, is one of its choices and reads back", "[config]") {
+  for (const CaseKey &key : caseKeys()) {
+    INFO(key.name);
+    CHECK(isKnownCaseKey(key.isPattern() ? key.flatName() + "x" : key.flatName()));
+    CHECK(isInCaseSection(key.flatName()));
+    CHECK_FALSE(key.meaning.empty());
+    CHECK_FALSE(key.unit.empty());
+    if (key.required) CHECK_FALSE(key.fallback);
+    if (!key.fallback) continue;
+    if (const auto *v = std::get_if<double>(&*key.fallback)) CHECK(key.range.contains(*v));
+    if (const auto *v = std::get_if<std::string>(&*key.fallback))
+      CHECK(std::any_of(key.choices.begin(), key.choices.end(), [&](const Choice &c) { return c.name == *v; }));
+  }
+  const CaseConfig d = defaultCaseConfig();
+  CHECK(d.mps.re_laplacian == 4.01);
+  CHECK(d.mps.surface_high == 0.97);
+  CHECK(d.balance.interval == 50);
+  CHECK(d.checkpoint_keep == 2);
+  CHECK(d.output_fields.size() == 6);
+  CHECK(d.mps.clamp_negative_pressure);
+}
+
+TEST_CASE("the key table's ranges and choices give one-line messages naming the key", "[config]") {
+  CHECK_THAT(errorOf(kValid + "-particles_skin 3"), Catch::Contains("particles.skin must lie in (0, 2] l0, got 3"));
+  CHECK_THAT(errorOf(kValid + "-time_courant 0.6"), Catch::Contains("time.courant must lie in [0, 0.5], got 0.6"));
+  CHECK_THAT(errorOf(kValid + "-parallel_rebalance_threshold 0.5"),
+             Catch::Contains("parallel.rebalance_threshold must be 0 or above 1, got 0.5"));
+  CHECK(readFrom(kValid + "-parallel_rebalance_threshold 0").balance.threshold == 0.0);
+  CHECK_THAT(errorOf(kValid + "-output_checkpoint_keep 0"), Catch::Contains("output.checkpoint_keep must be at least 1, got 0"));
+  CHECK_THAT(errorOf(kValid + "-output_checkpoint_keep 1.5"), Catch::Contains("expected a whole number"));
+  CHECK_THAT(errorOf(kValid + "-fluid_viscosity -1"), Catch::Contains("fluid.viscosity must not be negative, got -1"));
+  CHECK_THAT(errorOf(kValid + "-mps_re_laplacian 2"), Catch::Contains("mps.re_laplacian must lie in [re_gradient, 8) l0"));
+  CHECK_THAT(errorOf(kValid + "-parallel_partitioner rcb"),
+             Catch::Contains("parallel.partitioner must be 'metis' (") && Catch::Contains("got 'rcb'"));
+  CHECK_THAT(errorOf(kValid + "-output_fields velocity,speed"), Catch::Contains("output.fields: unknown value 'speed'"));
+  CHECK(readFrom(kValid + "-output_fields position,pressure").output_fields == std::vector<std::string>{"pressure"});
+}
+
+TEST_CASE("PETSc parses the values; its symbolic numbers and non-finite values are refused", "[config]") {
+  CHECK(readFrom(kValid + "-mps_gamma 2.5e-2").mps.gamma == 0.025);
+  for (const char *bad : {"PETSC_DEFAULT", "DECIDE", "nan", "inf", "1e400", "0.5x", "1,2"})
+    CHECK_THAT(errorOf(kValid + "-mps_gamma " + bad), Catch::Contains("key 'mps.gamma': '" + std::string(bad) + "' is not a number"));
+  CHECK_THAT(errorOf(kValid + "-motion_center 0.4,PETSC_DEFAULT,0.2"), Catch::Contains("is not a list of numbers"));
+  CHECK_THAT(errorOf(kValid + "-motion_center 0.4,0.1,0.2,0.3"), Catch::Contains("expected a list of 3 numbers, got 4"));
+  CHECK(readFrom(kValid + "-motion_center 0.4,0.1,0.2").motion.center.y == 0.1);
+  CHECK_FALSE(readFrom(kValid + "-mps_clamp_negative_pressure no").mps.clamp_negative_pressure);
+  CHECK(readFrom(kValid + "-mps_clamp_negative_pressure").mps.clamp_negative_pressure);
+  CHECK_THAT(errorOf(kValid + "-mps_clamp_negative_pressure maybe"), Catch::Contains("'maybe' is not true or false"));
+}
+
+TEST_CASE("case_resolved.yaml reads back as the same case, with the solver's options", "[config]") {
+  const CaseConfig c = readFrom(kValid + "-motion_omega 4.49 -motion_surge_amplitude 0.0575 -motion_roll_amplitude 4 "
+                                         "-motion_roll_phase 90 -probes_P 0,0.175,0.0575 -gauges_left 0.05,0.175 "
+                                         "-output_fields velocity,pressure -output_probe_mode sphere "
+                                         "-mps_gradient minimum -parallel_partitioner slabs -ppe_ksp_rtol 1e-6 "
+                                         "-ppe_ksp_monitor");
+  const std::string yaml = toYaml(c);
+  CHECK_THAT(yaml, Catch::Contains("  roll: {amplitude: 4, omega: 4.49, phase: 90}"));
+  CHECK_THAT(yaml, Catch::Contains("ppe:\n") && Catch::Contains("  ksp_rtol: 1e-6\n") &&
+                       Catch::Contains("  ksp_monitor: \"\"\n"));
+  const CaseConfig again = readYaml(yaml);
+  CHECK(toYaml(again) == yaml);
+  CHECK(again.motion.dof[static_cast<int>(Dof::Roll)].phase == Approx(M_PI / 2));
+  CHECK(again.probe_mode == ProbeMode::Sphere);
+  CHECK(again.balance.partitioner == Partitioner::Slabs);
+  const std::string with_settings = toYaml(c, {{"ksp_type", "cg"}, {"ksp_rtol", "1e-06"}});
+  CHECK_THAT(with_settings, Catch::Contains("ppe:\n  ksp_type: cg\n  ksp_rtol: 1e-06\n  ksp_monitor: \"\"\n"));
+}
+
+TEST_CASE("every case file in cases/ is accepted", "[config]") {
+  int read = 0;
+  for (const auto &entry : std::filesystem::directory_iterator(MPS_CASES_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string path = entry.path().string();
+    INFO(path);
+    CHECK_NOTHROW(precheckCaseFile(path));
+    Database d;
+    REQUIRE(PetscOptionsInsertFileYAML(PETSC_COMM_SELF, d.db, path.c_str(), PETSC_TRUE) == 0);
+    CHECK_NOTHROW(rejectUnknownCaseOptions(d.db));
+    CHECK_NOTHROW(readCaseConfig(path, d.db));
+    ++read;
+  }
+  CHECK(read >= 20);
+}
+
+TEST_CASE("the README's key table merges rows that differ only in the key", "[config]") {
+  const std::string table = caseKeysMarkdown();
+  CHECK_THAT(table, Catch::StartsWith("| key | type | unit | default | range | meaning |\n|---|"));
+  CHECK_THAT(table, Catch::Contains("| `motion.surge.omega`, `motion.sway.omega`, `motion.heave.omega`, "));
+  CHECK_THAT(table, Catch::Contains("| `mps.gamma` | number | - | `0.01` | [0, 1] |"));
+  CHECK_THAT(table, Catch::Contains("\\|F\\|0"));
 }
