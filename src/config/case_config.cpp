@@ -34,6 +34,11 @@ std::string str(double v) {
   return s.str();
 }
 
+std::string lower(std::string s) {
+  for (char &ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
 std::string unitSuffix(const CaseKey &key) {
   const bool interval = std::isfinite(key.range.low) && std::isfinite(key.range.high);
   return interval && key.unit != "-" ? " " + key.unit : "";
@@ -202,10 +207,13 @@ void readGauges(const OptionReader &in, CaseConfig &c) {
   }
 }
 
-/// The ppe.* options as given, for case_resolved.yaml (PETSc's KSP reads them itself).
+/// The ppe.* options as given, for case_resolved.yaml. PETSc's KSP reads them itself; they are
+/// not marked as read here, so that PressureSolver::settings() can name those it never read.
 void readSolverOptions(const OptionReader &in, CaseConfig &c) {
-  for (const std::string &name : in.namesInSection("ppe"))
-    c.solver_options.push_back({name.substr(std::string("ppe_").size()), in.text(name).value_or("")});
+  const std::string prefix = "ppe_";
+  for (const auto &[name, value] : in.allOptions())
+    if (name.size() > prefix.size() && lower(name.substr(0, prefix.size())) == prefix)
+      c.solver_options.push_back({name.substr(prefix.size()), value});
 }
 
 /// Checks between mps keys (each key's own range is the key table's).
@@ -278,11 +286,6 @@ std::string yamlOf(const std::vector<KeyedValue> &values) {
   return y.str();
 }
 
-std::string lower(std::string s) {
-  for (char &ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
 /// The solver's settings in effect, then every other ppe option given (PETSc option names ignore case).
 std::vector<SolverOption> solverOptionsInEffect(const CaseConfig &c, const std::vector<SolverOption> &settings) {
   std::vector<SolverOption> out = settings;
@@ -339,13 +342,16 @@ void rejectUnknownCaseOptions(PetscOptions options) {
       throw ConfigError("unknown option -" + name + " (see the case-file keys in README.md)");
 }
 
-std::string toYaml(const CaseConfig &c, const std::vector<SolverOption> &solver_settings) {
+std::string toYaml(const CaseConfig &c, const SolverSettings &solver) {
   std::vector<KeyedValue> values;
   for (const CaseKey &key : caseKeys())
     if (key.load)
       for (const KeyedValue &v : key.load(c)) values.push_back(v);
-  for (const SolverOption &o : solverOptionsInEffect(c, solver_settings)) values.push_back({"ppe." + o.name, o.value});
-  return "# resolved configuration of " + c.case_file + " (every value, defaults included)\n" + yamlOf(values);
+  for (const SolverOption &o : solverOptionsInEffect(c, solver.in_effect)) values.push_back({"ppe." + o.name, o.value});
+  std::string unread;
+  for (const std::string &name : solver.unread) unread += (unread.empty() ? "" : ", ") + name;
+  if (!unread.empty()) unread = "# ppe options the solver had not read when it was set up (misspelled?): " + unread + "\n";
+  return "# resolved configuration of " + c.case_file + " (every value, defaults included)\n" + yamlOf(values) + unread;
 }
 
 } // namespace mps

@@ -125,8 +125,9 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options = n
 void rejectUnknownCaseOptions(PetscOptions options = nullptr);
 
 /// The resolved configuration as YAML (every value, defaults included), for the output folder;
-/// readable again as a case file. `solver_settings` (PressureSolver::settings(): the solver's
-/// options in effect) go to its ppe section, followed by every other ppe option given.
-std::string toYaml(const CaseConfig &config, const std::vector<SolverOption> &solver_settings = {});
+/// readable again as a case file. The solver's options in effect (PressureSolver::settings())
+/// go to its ppe section, followed by every other ppe option given; a comment names the ones
+/// the solver had not read.
+std::string toYaml(const CaseConfig &config, const SolverSettings &solver = {});
 
 } // namespace mps

@@ -140,19 +140,27 @@ std::vector<std::string> OptionReader::words(const std::string &key) const {
   return out;
 }
 
-std::vector<std::string> OptionReader::allNames() const {
+std::vector<std::pair<std::string, std::string>> OptionReader::allOptions() const {
   char *all = nullptr;
   throwOnPetscError(PetscOptionsGetAll(m_options, &all), "PetscOptionsGetAll");
-  std::vector<std::string> names;
+  std::vector<std::pair<std::string, std::string>> options;
   std::stringstream stream(all ? all : "");
-  std::string word;
-  while (stream >> word) {
+  PetscFree(all);
+  for (std::string word; stream >> word;) {
     char *end = nullptr;
     std::strtod(word.c_str(), &end);
     const bool number = end == word.c_str() + word.size(); // a negative value, not an option
-    if (word.size() > 1 && word[0] == '-' && !number) names.push_back(word.substr(1));
+    if (word.size() > 1 && word[0] == '-' && !number)
+      options.push_back({word.substr(1), ""});
+    else if (!options.empty())
+      options.back().second += (options.back().second.empty() ? "" : " ") + word;
   }
-  PetscFree(all);
+  return options;
+}
+
+std::vector<std::string> OptionReader::allNames() const {
+  std::vector<std::string> names;
+  for (const auto &option : allOptions()) names.push_back(option.first);
   return names;
 }
 

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mps {
@@ -37,6 +38,10 @@ public:
   std::vector<std::string> namesInSection(const std::string &prefix) const;
   /// Names of all options in the database, without the leading '-'.
   std::vector<std::string> allNames() const;
+  /// Every option in the database as (name without '-', value; "" for a bare flag). Unlike the
+  /// typed reads, this does not mark an option as used, so PETSc's PetscOptionsLeftGet still
+  /// tells which ones the solver never read.
+  std::vector<std::pair<std::string, std::string>> allOptions() const;
 
 private:
   PetscOptions m_options;

@@ -1,6 +1,7 @@
 #pragma once
 // Model choices shared by the case configuration and the modules that implement them.
 #include <string>
+#include <vector>
 
 namespace mps {
 
@@ -24,6 +25,14 @@ struct BalanceSettings {
 struct SolverOption {
   std::string name;
   std::string value;
+};
+
+/// The pressure solver's options after set-up (PressureSolver::settings()), for case_resolved.yaml.
+struct SolverSettings {
+  std::vector<SolverOption> in_effect;
+  /// ppe options given that the solver had not read when it was set up (PetscOptionsLeftGet):
+  /// misspelled, meant for another solver type, or read only at a solve (ksp_view).
+  std::vector<std::string> unread;
 };
 
 } // namespace mps

@@ -37,6 +37,18 @@ std::string numberText(double v) {
   return s.str();
 }
 
+/// The -ppe_* options nobody has read yet, without the prefix.
+PetscErrorCode unreadOptions(std::vector<std::string> &unread) {
+  PetscInt count = 0;
+  char **names = nullptr, **values = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsLeftGet(nullptr, &count, &names, &values));
+  for (PetscInt i = 0; i < count; ++i)
+    if (std::strncmp(names[i], "ppe_", 4) == 0) unread.push_back(names[i] + 4);
+  PetscCall(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
+  PetscFunctionReturn(0);
+}
+
 } // namespace
 
 PressureSolver::PressureSolver(const Communicator &comm, const MpsOperators &operators)
@@ -73,9 +85,10 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscFunctionReturn(0);
 }
 
-std::vector<SolverOption> PressureSolver::settings() const {
-  std::vector<SolverOption> out;
-  throwOnPetscError(querySettings(out), "PressureSolver: querying the KSP");
+SolverSettings PressureSolver::settings() const {
+  SolverSettings out;
+  throwOnPetscError(querySettings(out.in_effect), "PressureSolver: querying the KSP");
+  throwOnPetscError(unreadOptions(out.unread), "PressureSolver: PetscOptionsLeftGet");
   return out;
 }
 

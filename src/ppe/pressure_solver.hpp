@@ -53,8 +53,9 @@ public:
   PressureSolveReport solve(ParticleSet &particles, const NeighborRows &wide, const std::vector<double> &rhs);
 
   /// The solver's options in effect (after -ppe_* options were applied), without the "ppe_"
-  /// prefix: KSP and PC type, tolerances, the BoomerAMG settings mpslosh chooses, setup_every.
-  std::vector<SolverOption> settings() const;
+  /// prefix: KSP and PC type, tolerances, the BoomerAMG settings mpslosh chooses, setup_every;
+  /// and the -ppe_* options it has not read (PetscOptionsLeftGet).
+  SolverSettings settings() const;
 
   /// The assembled matrix of the last solve (for tests); nullptr before the first.
   Mat matrix() const { return m_matrix; }
@@ -63,7 +64,7 @@ public:
 
 private:
   PetscErrorCode createSolver();
-  PetscErrorCode querySettings(std::vector<SolverOption> &settings) const;
+  PetscErrorCode querySettings(std::vector<SolverOption> &in_effect) const;
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborRows &wide);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, PressureSolveReport &report);
 

@@ -120,8 +120,7 @@ void prepareOutputFolder(const CaseConfig &config, const Communicator &comm) {
 }
 
 /// case_resolved.yaml with the pressure solver's options in effect (rank 0 writes, all throw).
-void writeResolvedCase(const CaseConfig &config, const std::vector<SolverOption> &solver_settings,
-                       const Communicator &comm) {
+void writeResolvedCase(const CaseConfig &config, const SolverSettings &solver_settings, const Communicator &comm) {
   std::string failed;
   if (comm.isRoot()) failed = writeWhole(config.output_dir + "/case_resolved.yaml", toYaml(config, solver_settings));
   if (comm.any(!failed.empty())) throw Error(failed);

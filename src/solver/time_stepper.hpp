@@ -50,7 +50,7 @@ public:
   const ParticleSet &particles() const { return m_particles; }
   const MpsOperators &operators() const { return m_operators; }
   /// The pressure solver's options in effect (for case_resolved.yaml).
-  std::vector<SolverOption> solverSettings() const { return m_pressure.settings(); }
+  SolverSettings solverSettings() const { return m_pressure.settings(); }
   const StageTimers &timers() const { return m_timers; }
   StageTimers &timers() { return m_timers; } ///< the run loop times its output stages here too
   const TankMotion &motion() const { return m_motion; }

@@ -245,8 +245,10 @@ TEST_CASE("case_resolved.yaml reads back as the same case, with the solver's opt
   CHECK(again.motion.dof[static_cast<int>(Dof::Roll)].phase == Approx(M_PI / 2));
   CHECK(again.probe_mode == ProbeMode::Sphere);
   CHECK(again.balance.partitioner == Partitioner::Slabs);
-  const std::string with_settings = toYaml(c, {{"ksp_type", "cg"}, {"ksp_rtol", "1e-06"}});
+  const std::string with_settings = toYaml(c, {{{"ksp_type", "cg"}, {"ksp_rtol", "1e-06"}}, {"ksp_rtoll"}});
   CHECK_THAT(with_settings, Catch::Contains("ppe:\n  ksp_type: cg\n  ksp_rtol: 1e-06\n  ksp_monitor: \"\"\n"));
+  CHECK_THAT(with_settings, Catch::EndsWith("# ppe options the solver had not read when it was set up (misspelled?): "
+                                            "ksp_rtoll\n"));
 }
 
 TEST_CASE("every case file in cases/ is accepted", "[config]") {
