@@ -56,6 +56,8 @@ def wall_layers(re_gradient, re_laplacian):
 # two walls, TankLattice::coordinate); along z the fluid stands on the floor.
 CENTRED_AXES = (0, 1)
 
+# Copies of the key table's defaults (src/config/case_key.cpp) that the estimate needs; ctest
+# estimate-defaults checks them against `mpslosh -print_case_keys json`.
 DEFAULTS = {
     "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
     "mps_re_gradient": 2.1, "mps_re_laplacian": 4.01,

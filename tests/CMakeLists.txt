@@ -21,3 +21,9 @@ add_test(NAME readme-case-keys
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/check_readme_keys.py
                  --exe $<TARGET_FILE:mpslosh> --readme ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(readme-case-keys PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
+
+# scripts/estimate.py keeps a copy of the defaults it needs (it plans runs without the executable):
+# each must equal the key table's (`mpslosh -print_case_keys json`).
+add_test(NAME estimate-defaults
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/python/check_estimate_defaults.py --exe $<TARGET_FILE:mpslosh>)
+set_tests_properties(estimate-defaults PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")

@@ -1,6 +1,6 @@
 // mpslosh: MPS simulation of liquid sloshing in a 3D rectangular tank under prescribed 6-DOF
 // motion. Usage: mpirun -np N mpslosh CASE.yaml [-key value ...]
-//        mpslosh -print_case_keys markdown   (the README's table of case keys)
+//        mpslosh -print_case_keys markdown|json   (the table of case keys; README.md's is the markdown)
 //
 // main() owns MPI and PETSc start-up and shutdown and the error policy (ARCHITECTURE.md):
 // an mps::Error is thrown on every rank alike, printed once by rank 0, and ends the run with
@@ -25,7 +25,7 @@ namespace {
 const char *const kUsage = "usage: mpirun -np N mpslosh CASE.yaml [-key value ...]\n"
                            "  every case key can be overridden as -section_key value (e.g. -time_end 2);\n"
                            "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see README.md\n"
-                           "       mpslosh -print_case_keys markdown   prints the table of case keys\n";
+                           "       mpslosh -print_case_keys markdown|json   prints the table of case keys\n";
 
 void printOnce(int rank, const std::string &message) {
   if (rank == 0) {
@@ -43,13 +43,13 @@ std::vector<char *> petscArguments(int argc, char **argv, std::string &yaml_flag
   return args;
 }
 
-/// -print_case_keys FORMAT: the key table, printed by rank 0 (no PETSc needed).
+/// -print_case_keys FORMAT: the key table as markdown or json, printed by rank 0 (no PETSc needed).
 int printCaseKeys(int rank, const std::string &format) {
-  if (format != "markdown") {
-    printOnce(rank, "mpslosh: error: -print_case_keys knows the format 'markdown', got '" + format + "'");
+  if (format != "markdown" && format != "json") {
+    printOnce(rank, "mpslosh: error: -print_case_keys prints 'markdown' or 'json', got '" + format + "'");
     return 1;
   }
-  if (rank == 0) std::fputs(mps::caseKeysMarkdown().c_str(), stdout);
+  if (rank == 0) std::fputs((format == "json" ? mps::caseKeysJson() : mps::caseKeysMarkdown()).c_str(), stdout);
   return 0;
 }
 

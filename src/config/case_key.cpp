@@ -429,6 +429,37 @@ std::string escapeBars(const std::string &s) {
   return out;
 }
 
+// ---------------------------------------------------------------- JSON
+
+std::string jsonString(const std::string &text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string jsonValue(const KeyValue &value) {
+  if (const auto *v = std::get_if<std::string>(&value)) return jsonString(*v);
+  if (const auto *v = std::get_if<std::vector<std::string>>(&value)) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v->size(); ++i) out += (i ? ", " : "") + jsonString((*v)[i]);
+    return out + "]";
+  }
+  return formatValue(value); // numbers, true/false, lists of numbers: YAML flow style is JSON
+}
+
+std::string jsonObject(const CaseKey &k) {
+  std::string choices;
+  for (const Choice &c : k.choices) choices += (choices.empty() ? "" : ", ") + jsonString(c.name);
+  return "{\"key\": " + jsonString(k.name) + ", \"flat\": " + jsonString(k.flatName()) +
+         ", \"type\": " + jsonString(typeText(k)) + ", \"unit\": " + jsonString(k.unit) +
+         ", \"default\": " + (k.fallback ? jsonValue(*k.fallback) : "null") +
+         ", \"default_text\": " + jsonString(defaultText(k)) + ", \"range\": " + jsonString(k.range.text()) +
+         ", \"choices\": [" + choices + "], \"meaning\": " + jsonString(meaningText(k)) + "}";
+}
+
 } // namespace
 
 // ---------------------------------------------------------------- Range
@@ -555,6 +586,13 @@ std::string caseKeysMarkdown() {
   std::string out = "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
   for (const Line &l : lines) out += "| " + l.names + l.rest + "\n";
   return out;
+}
+
+std::string caseKeysJson() {
+  std::string out = "[\n";
+  const auto &keys = caseKeys();
+  for (std::size_t i = 0; i < keys.size(); ++i) out += "  " + jsonObject(keys[i]) + (i + 1 < keys.size() ? ",\n" : "\n");
+  return out + "]\n";
 }
 
 } // namespace mps

@@ -108,4 +108,9 @@ std::string formatValue(const KeyValue &value);
 /// Rows that differ only in the key's name are merged into one.
 std::string caseKeysMarkdown();
 
+/// The key table as JSON, one object a key: key, flat (PETSc option name), type, unit, default
+/// (null when required or derived; default_text says what), range, choices, meaning. For scripts
+/// that need the defaults (scripts/estimate.py, checked in ctest).
+std::string caseKeysJson();
+
 } // namespace mps
