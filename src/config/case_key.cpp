@@ -50,7 +50,7 @@ CaseKey requiredNumber(std::string name, std::string unit, Range range, std::str
 }
 
 /// A number whose default is another key's value or a function of others (default_text says which).
-CaseKey derivedNumber(std::string name, std::string unit, std::string default_text, Range range, std::string meaning) {
+CaseKey numberWithDefaultText(std::string name, std::string unit, std::string default_text, Range range, std::string meaning) {
   CaseKey key = row(std::move(name), KeyType::Real, std::move(unit), std::move(meaning));
   key.default_text = std::move(default_text);
   key.range = range;
@@ -143,7 +143,7 @@ void addTankAndFluid(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.tank_size.y; }));
   keys.push_back(bound(requiredNumber("tank.height", "m", positive(), "tank extent along z"),
                        [](auto &c) -> auto & { return c.tank_size.z; }));
-  CaseKey depth = derivedNumber("fluid.depth", "m", "required: this or `fluid.box`", positive(),
+  CaseKey depth = numberWithDefaultText("fluid.depth", "m", "required: this or `fluid.box`", positive(),
                                 "still water from z = 0 to this depth (below tank.height)");
   keys.push_back(depth);
   CaseKey box = numbers("fluid.box", "m", 6, "required: this or `fluid.depth`",
@@ -209,7 +209,7 @@ void addDofs(std::vector<CaseKey> &keys) {
                                          harmonic(d, &DofMotion::amplitude)),
                                    d));
   for (int d = 0; d < kDofCount; ++d) {
-    CaseKey omega = bound(derivedNumber(base + kMotionColumnNames[d] + ".omega", "rad/s", "motion.omega", nonNegative(),
+    CaseKey omega = bound(numberWithDefaultText(base + kMotionColumnNames[d] + ".omega", "rad/s", "motion.omega", nonNegative(),
                                         "circular frequency of the DOF"),
                           harmonic(d, &DofMotion::omega));
     omega.derive = [d](CaseConfig &c) { c.motion.dof[d].omega = c.motion.omega; };
