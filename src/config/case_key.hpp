@@ -72,7 +72,7 @@ struct CaseKey {
   double scale = 1.0; ///< stored value = given value * scale (degrees are stored in radians)
   bool required = false;
   /// Stores a given or default value (user units) into the configuration; empty: read by hand in
-  /// case_config.cpp (fluid.depth and .box, motion.file, probes, gauges).
+  /// case_config.cpp (fluid.depth, motion.file and the patterns: probes, gauges, ppe options).
   std::function<void(CaseConfig &, const KeyValue &)> store;
   /// Sets the value of a key that was not given and has no fixed default (motion.center: the tank
   /// centre); runs in table order, after every key above it.

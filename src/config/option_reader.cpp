@@ -12,7 +12,7 @@ namespace mps {
 
 namespace {
 
-constexpr PetscInt kMostListItems = 64;
+constexpr PetscInt kMostWords = 64;
 
 std::string flatName(const std::string &key) {
   std::string flat = "-" + key;
@@ -37,11 +37,20 @@ template <class Query> bool quietly(Query query) {
   return code == 0;
 }
 
-/// PETSc also reads PETSC_DEFAULT, DECIDE, inf, nan and hex as numbers; a case key holds digits,
-/// signs, points and exponents only (and commas and blanks between the items of a list).
-bool looksNumeric(const std::string &text, bool list) {
-  const char *allowed = list ? "0123456789+-.eE, " : "0123456789+-.eE";
-  return !text.empty() && text.find_first_not_of(allowed) == std::string::npos;
+/// PETSc also reads PETSC_DEFAULT, DECIDE, inf, nan and hex as numbers; a case key's number holds
+/// digits, signs, points and exponents only.
+bool looksNumeric(const std::string &text) {
+  return !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+}
+
+/// One number of key `key` (blanks around it ignored: a sweep.csv row may end in "\r"), parsed
+/// by PETSc (PetscOptionsStringToReal); finite.
+double number(const std::string &key, const std::string &text) {
+  const std::string t = trim(text);
+  PetscReal value = 0;
+  const bool parsed = looksNumeric(t) && quietly([&] { return PetscOptionsStringToReal(t.c_str(), &value); });
+  if (!parsed || !std::isfinite(value)) throw ConfigError("key '" + key + "': '" + t + "' is not a number");
+  return value;
 }
 
 } // namespace
@@ -64,13 +73,7 @@ std::optional<std::string> OptionReader::text(const std::string &key) const {
 double OptionReader::real(const std::string &key) const {
   const auto t = text(key);
   if (!t) throw ConfigError("missing required key '" + key + "'");
-  PetscReal value = 0;
-  PetscBool set = PETSC_FALSE;
-  const bool parsed =
-      quietly([&] { return PetscOptionsGetReal(m_options, nullptr, flatName(key).c_str(), &value, &set); });
-  if (!parsed || !set || !looksNumeric(*t, false) || !std::isfinite(value))
-    throw ConfigError("key '" + key + "': '" + *t + "' is not a number");
-  return value;
+  return number(key, *t);
 }
 
 long OptionReader::integer(const std::string &key) const {
@@ -82,8 +85,10 @@ long OptionReader::integer(const std::string &key) const {
 bool OptionReader::boolean(const std::string &key) const {
   const auto t = text(key);
   if (!t) throw ConfigError("missing required key '" + key + "'");
-  PetscBool value = PETSC_FALSE, set = PETSC_FALSE;
-  if (!quietly([&] { return PetscOptionsGetBool(m_options, nullptr, flatName(key).c_str(), &value, &set); }))
+  const std::string word = trim(*t);
+  if (word.empty()) return true; // a bare flag
+  PetscBool value = PETSC_FALSE;
+  if (!quietly([&] { return PetscOptionsStringToBool(word.c_str(), &value); }))
     throw ConfigError("key '" + key + "': '" + *t + "' is not true or false");
   return value == PETSC_TRUE;
 }
@@ -102,19 +107,13 @@ std::string OptionReader::string(const std::string &key, const std::string &fall
 std::vector<double> OptionReader::reals(const std::string &key, std::size_t count) const {
   const auto t = text(key);
   if (!t) throw ConfigError("missing required key '" + key + "'");
-  PetscReal values[kMostListItems];
-  PetscInt n = kMostListItems;
-  PetscBool set = PETSC_FALSE;
-  const bool parsed =
-      quietly([&] { return PetscOptionsGetRealArray(m_options, nullptr, flatName(key).c_str(), values, &n, &set); });
-  if (!parsed || !looksNumeric(*t, true))
-    throw ConfigError("key '" + key + "': '" + *t + "' is not a list of numbers");
-  if (static_cast<std::size_t>(n) != count)
+  std::vector<double> values;
+  std::stringstream stream(*t);
+  for (std::string item; std::getline(stream, item, ',');) values.push_back(number(key, item));
+  if (values.size() != count)
     throw ConfigError("key '" + key + "': expected a list of " + std::to_string(count) + " numbers, got " +
-                      std::to_string(n));
-  for (PetscInt i = 0; i < n; ++i)
-    if (!std::isfinite(values[i])) throw ConfigError("key '" + key + "': '" + *t + "' is not a list of numbers");
-  return std::vector<double>(values, values + n);
+                      std::to_string(values.size()));
+  return values;
 }
 
 Vec3 OptionReader::vec3(const std::string &key) const {
@@ -124,8 +123,8 @@ Vec3 OptionReader::vec3(const std::string &key) const {
 
 std::vector<std::string> OptionReader::words(const std::string &key) const {
   if (!has(key)) throw ConfigError("missing required key '" + key + "'");
-  char *items[kMostListItems] = {nullptr};
-  PetscInt n = kMostListItems;
+  char *items[kMostWords] = {nullptr};
+  PetscInt n = kMostWords;
   PetscBool set = PETSC_FALSE;
   throwOnPetscError(PetscOptionsGetStringArray(m_options, nullptr, flatName(key).c_str(), items, &n, &set),
                     "PetscOptionsGetStringArray");

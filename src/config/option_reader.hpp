@@ -2,8 +2,10 @@
 // OptionReader: typed, checked reads of case keys from a PETSc options database.
 // Keys are named as the user writes them ("tank.length"); the reader looks up the flattened
 // PETSc option ("-tank_length"), so a value from the case file and one from the command line
-// are the same thing. PETSc parses the values (PetscOptionsGetReal, GetRealArray, GetBool,
-// GetStringArray) with its error printing off; every bad value throws ConfigError naming the key.
+// are the same thing. PETSc parses the values (PetscOptionsStringToReal, StringToBool,
+// GetStringArray) with its error printing off, after blanks around a number are trimmed (a
+// value from a sweep.csv row may end in "\r"; PetscOptionsGetReal would refuse it); every bad
+// value throws ConfigError naming the key.
 #include "core/vec3.hpp"
 
 #include <petscsys.h>

@@ -222,12 +222,25 @@ TEST_CASE("PETSc parses the values; its symbolic numbers and non-finite values a
   CHECK(readFrom(kValid + "-mps_gamma 2.5e-2").mps.gamma == 0.025);
   for (const char *bad : {"PETSC_DEFAULT", "DECIDE", "nan", "inf", "1e400", "0.5x", "1,2"})
     CHECK_THAT(errorOf(kValid + "-mps_gamma " + bad), Catch::Contains("key 'mps.gamma': '" + std::string(bad) + "' is not a number"));
-  CHECK_THAT(errorOf(kValid + "-motion_center 0.4,PETSC_DEFAULT,0.2"), Catch::Contains("is not a list of numbers"));
+  CHECK_THAT(errorOf(kValid + "-motion_center 0.4,PETSC_DEFAULT,0.2"),
+             Catch::Contains("key 'motion.center': 'PETSC_DEFAULT' is not a number"));
   CHECK_THAT(errorOf(kValid + "-motion_center 0.4,0.1,0.2,0.3"), Catch::Contains("expected a list of 3 numbers, got 4"));
   CHECK(readFrom(kValid + "-motion_center 0.4,0.1,0.2").motion.center.y == 0.1);
   CHECK_FALSE(readFrom(kValid + "-mps_clamp_negative_pressure no").mps.clamp_negative_pressure);
   CHECK(readFrom(kValid + "-mps_clamp_negative_pressure").mps.clamp_negative_pressure);
   CHECK_THAT(errorOf(kValid + "-mps_clamp_negative_pressure maybe"), Catch::Contains("'maybe' is not true or false"));
+}
+
+TEST_CASE("blanks around a number are no error (a sweep.csv row ends in \\r\\n)", "[config]") {
+  Database d;
+  REQUIRE(PetscOptionsInsertString(d.db, kValid.c_str()) == 0);
+  REQUIRE(PetscOptionsSetValue(d.db, "-motion_omega", "3.23333\r") == 0);
+  REQUIRE(PetscOptionsSetValue(d.db, "-motion_center", " 0.4, 0.1 ,0.2\r") == 0);
+  REQUIRE(PetscOptionsSetValue(d.db, "-mps_clamp_negative_pressure", "false\r") == 0);
+  const CaseConfig c = readCaseConfig("cases/test_case.yaml", d.db);
+  CHECK(c.motion.omega == 3.23333);
+  CHECK(c.motion.center.y == 0.1);
+  CHECK_FALSE(c.mps.clamp_negative_pressure);
 }
 
 TEST_CASE("case_resolved.yaml reads back as the same case, with the solver's options", "[config]") {
