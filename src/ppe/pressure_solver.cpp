@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
+#include <sstream>
 
 namespace mps {
 
@@ -30,6 +32,25 @@ PetscErrorCode setDefaultOption(const char *name, const char *value) {
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsHasName(nullptr, nullptr, name, &set));
   if (!set) PetscCall(PetscOptionsSetValue(nullptr, name, value));
+  PetscFunctionReturn(0);
+}
+
+std::string numberText(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+/// The -ppe_* options nobody has read yet, without the prefix.
+PetscErrorCode unreadOptions(std::vector<std::string> &unread) {
+  PetscInt count = 0;
+  char **names = nullptr, **values = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsLeftGet(nullptr, &count, &names, &values));
+  for (PetscInt i = 0; i < count; ++i)
+    if (std::strncmp(names[i], "ppe_", 4) == 0) unread.push_back(names[i] + 4);
+  PetscCall(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
   PetscFunctionReturn(0);
 }
 
@@ -79,6 +100,47 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
   PetscCheck(setup_every >= 1, m_comm.raw(), PETSC_ERR_ARG_OUTOFRANGE, "-ppe_setup_every must be at least 1");
   m_setup_every = static_cast<int>(setup_every);
+  PetscFunctionReturn(0);
+}
+
+SolverSettings PressureSolver::settings() const {
+  SolverSettings out;
+  throwOnPetscError(querySettings(out.in_effect), "PressureSolver: querying the KSP");
+  throwOnPetscError(unreadOptions(out.unread), "PressureSolver: PetscOptionsLeftGet");
+  return out;
+}
+
+PetscErrorCode PressureSolver::querySettings(std::vector<SolverOption> &out) const {
+  KSPType ksp_type;
+  PC pc;
+  PCType pc_type;
+  PetscReal rtol, abstol, divtol;
+  PetscInt max_it;
+  PetscBool nonzero;
+  PetscFunctionBeginUser;
+  PetscCall(KSPGetType(m_ksp, &ksp_type));
+  PetscCall(KSPGetTolerances(m_ksp, &rtol, &abstol, &divtol, &max_it));
+  PetscCall(KSPGetInitialGuessNonzero(m_ksp, &nonzero));
+  PetscCall(KSPGetPC(m_ksp, &pc));
+  PetscCall(PCGetType(pc, &pc_type));
+  out = {{"ksp_type", ksp_type},         {"ksp_rtol", numberText(rtol)},
+         {"ksp_atol", numberText(abstol)}, {"ksp_divtol", numberText(divtol)},
+         {"ksp_max_it", std::to_string(max_it)}, {"ksp_initial_guess_nonzero", nonzero ? "true" : "false"},
+         {"pc_type", pc_type}};
+  if (std::strcmp(pc_type, PCHYPRE) == 0) {
+    const char *hypre_type = nullptr;
+    PetscCall(PCHYPREGetType(pc, &hypre_type));
+    out.push_back({"pc_hypre_type", hypre_type ? hypre_type : ""});
+    for (const auto &option : kHypreDefaults) {
+      char value[256] = {0};
+      PetscBool set = PETSC_FALSE;
+      PetscCall(PetscOptionsGetString(nullptr, nullptr, option[0], value, sizeof value, &set));
+      if (set) out.push_back({option[0] + std::strlen("-ppe_"), value});
+    }
+  }
+  out.push_back({"mat_type", m_matrix_type});
+  out.push_back({"amg_stencil", m_amg_narrow ? "narrow" : "wide"});
+  out.push_back({"setup_every", std::to_string(m_setup_every)});
   PetscFunctionReturn(0);
 }
 

@@ -20,6 +20,7 @@
 // format). Each solve starts from the particles' previous pressure. -ppe_setup_every N
 // (default 1) keeps the preconditioner of one step for N solves while no rank's row count changes.
 #include "core/communicator.hpp"
+#include "core/model_choices.hpp"
 #include "mps/mps_operators.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particle_set.hpp"
@@ -56,6 +57,11 @@ public:
   /// the owned pressures. Throws SimulationError if the solver does not converge.
   PressureSolveReport solve(ParticleSet &particles, const NeighborList &lists, const std::vector<double> &rhs);
 
+  /// The solver's options in effect (after -ppe_* options were applied), without the "ppe_"
+  /// prefix: KSP and PC type, tolerances, the BoomerAMG settings mpslosh chooses, setup_every;
+  /// and the -ppe_* options it has not read (PetscOptionsLeftGet).
+  SolverSettings settings() const;
+
   /// The assembled matrix of the last solve (for tests); nullptr before the first.
   Mat matrix() const { return m_matrix; }
   /// Assembles without solving (tests).
@@ -63,6 +69,7 @@ public:
 
 private:
   PetscErrorCode createSolver();
+  PetscErrorCode querySettings(std::vector<SolverOption> &in_effect) const;
   /// This rank's rows of a matrix in compressed-row form, split into the diagonal block
   /// (columns of this rank's unknowns, numbered locally) and the off-diagonal block (global
   /// numbers), each row part sorted: the layout of MatCreateMPIAIJWithSplitArrays.
