@@ -339,9 +339,12 @@ void addMps(std::vector<CaseKey> &keys) {
                               "collision model restitution coefficient"),
                        [](auto &c) -> auto & { return c.mps.collision_restitution; }));
   keys.push_back(boundChoice(choice("mps.gradient", "conservative",
-                                    {{"conservative", "eq. 5, P_i + P_j"}, {"minimum", "P_j - min P"}},
+                                    {{"conservative", "eq. 5, P_i + P_j"},
+                                     {"minimum", "P_j - min P"},
+                                     {"corrected", "C_i (P_j - P_i), Khayyer & Gotoh 2011"}},
                                     "pair pressure of the pressure gradient"),
-                             std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum},
+                             std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
+                                                       GradientForm::Corrected},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
   keys.push_back(bound(flag("mps.clamp_negative_pressure", true, "set negative pressure to 0 after each solve"),
                        [](auto &c) -> auto & { return c.mps.clamp_negative_pressure; }));
