@@ -9,13 +9,19 @@
       runs the case and compares every probe sample with the stored
       reference within the tolerance_pa of the reference's .json.
   check_run.py peak --exe build/mpslosh --case cases/roll_spheric10_coarse.yaml --out DIR
-          --reference tests/data/roll_spheric10_coarse_peak.json
-      runs the case to the end of the stored window and checks the probe's largest pressure in
-      the window and its time against the stored value within the stored bands.
+          --reference tests/data/roll_spheric10_coarse_impact.json
+      runs the case to the end of the stored window and checks the impact in the window (its
+      impulse, its 5 ms envelope maximum and its centroid time) against the stored figures within
+      the stored bands.
   check_run.py dtchange --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       still water: the first step's probe against rho g (d - z) within --first-tolerance (default
       4 %), and runs to 0.1 s whose last step is cut to 0.9, 0.7 and 0.5 dt against the uncut run
       within --tolerance (3 %): the PPE source must not depend on how long a step is.
+  check_run.py energy --exe build/mpslosh --case cases/free_decay_coarse.yaml --out DIR
+      runs the case with output.energy_budget to 0.2 s (the tank moving) and checks that the
+      budget closes (energy.csv's unbooked_J, E's change less the terms, within 1e-9 of E at
+      every step), that summary.json holds the last row, and that a run stopped at 0.1 s and
+      restarted to 0.2 s ends with the same budget as the uninterrupted run (within 1e-9 of E).
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
       "mpslosh: error: ..." naming the cause.
@@ -100,6 +106,46 @@ def check_dt_change(args):
         error = p / uncut[1] - 1
         checks.append((f"{name} within tolerance of the uncut run", abs(error) <= args.tolerance,
                        f"{p:.1f} Pa against {uncut[1]:.1f} Pa: {100 * error:+.2f} %"))
+    return checks
+
+
+def read_energy(folder):
+    columns = probe_columns(os.path.join(folder, "energy.csv"))
+    return {name: values for name, values in columns.items()}
+
+
+def check_energy(args):
+    os.makedirs(args.out, exist_ok=True)
+    budget = ["-output_energy_budget", "true", "-output_every", "0"]
+    whole, part = os.path.join(args.out, "whole"), os.path.join(args.out, "part")
+    checks = []
+    for folder, end in ((whole, "0.2"), (part, "0.1")):
+        result = run(args, [args.case, "-output_dir", folder, "-time_end", end] + budget, timeout=600)
+        checks.append((f"run to {end} s exits 0", result.returncode == 0, result.stderr[-300:]))
+    result = run(args, [args.case, "-output_dir", part, "-time_end", "0.2", "-restart", part] + budget, timeout=600)
+    checks.append(("restart to 0.2 s exits 0", result.returncode == 0, result.stderr[-300:]))
+    if not all(ok for _, ok, _ in checks):
+        return checks
+    e = read_energy(whole)
+    scale = max(abs(v) for v in e["total_J"])
+    worst = max(abs(v) for v in e["unbooked_J"])
+    terms = [n for n in e if n.endswith("_J") and n not in ("kinetic_J", "potential_J", "total_J", "change_J",
+                                                             "pressure_clamp_J", "unbooked_J")]
+    print(f"energy: E = {e['total_J'][-1]:.6f} J at 0.2 s, change {e['change_J'][-1]:+.6f} J; terms: " +
+          ", ".join(f"{n} {e[n][-1]:+.6f}" for n in terms) + f"; worst unbooked {worst:.2e} J")
+    checks.append(("the budget has the five terms", sorted(terms) == sorted(
+        ["body_force_J", "viscosity_J", "collisions_J", "pressure_J", "wall_clamps_J"]), str(terms)))
+    checks.append(("the terms add up to E's change at every step", worst <= 1e-9 * scale, f"{worst:.2e} J"))
+    checks.append(("the tank's surge did work on the water", e["body_force_J"][-1] > 1e-6,
+                   f"{e['body_force_J'][-1]:.3e} J"))
+    summary = read_summary(whole).get("energy_budget", {})
+    checks.append(("summary.json's energy_budget is the last row",
+                   all(abs(summary.get(n, float("nan")) - e[n][-1]) <= 1e-7 * scale for n in terms + ["total_J"]),
+                   json.dumps(summary)[:200]))
+    r = read_energy(part)
+    apart = max(abs(r[n][-1] - e[n][-1]) for n in terms + ["total_J", "change_J"])
+    checks.append(("a restart at 0.1 s continues the budget", len(r["time"]) == len(e["time"]) and apart <= 1e-9 * scale,
+                   f"{len(r['time'])} rows against {len(e['time'])}, largest difference {apart:.2e} J"))
     return checks
 
 
@@ -275,9 +321,28 @@ def check_reference(args):
     return checks
 
 
+def impact_figures(times, p, window, bin_s):
+    """Over [t0, t1]: the impulse (trapezoidal integral of p, Pa s), its centroid time (s), the
+    largest mean over bins of bin_s seconds (the experiment's 5 ms envelope) and its time, and the
+    largest sample and its time."""
+    w = [(t, v) for t, v in zip(times, p) if window[0] <= t <= window[1]]
+    impulse = sum(0.5 * (v0 + v1) * (t1 - t0) for (t0, v0), (t1, v1) in zip(w, w[1:]))
+    moment = sum(0.5 * (t0 * v0 + t1 * v1) * (t1 - t0) for (t0, v0), (t1, v1) in zip(w, w[1:]))
+    bins = {}
+    for t, v in w:
+        bins.setdefault(int(t // bin_s), []).append(v)
+    envelope, at = max((statistics.fmean(v), (k + 0.5) * bin_s) for k, v in bins.items())
+    peak, peak_at = max((v, t) for t, v in w)
+    return {"impulse": impulse, "centroid": moment / impulse if impulse else float("nan"),
+            "envelope": envelope, "envelope_at": at, "peak": peak, "peak_at": peak_at}
+
+
 def check_peak(args):
-    """The largest probe pressure in a time window, against a stored value and band (a .json:
-    probe, window [t0, t1] s, peak_pa, peak_time_s, band_fraction, time_band_s, commit, command)."""
+    """An impact in a time window against stored figures and bands (a .json: probe, window [t0, t1] s,
+    impulse_pa_s and impulse_band_fraction, envelope_max_pa (the largest mean of envelope_bin_s bins)
+    and envelope_band_fraction, centroid_time_s and time_band_s, commit, command). The single
+    largest sample is printed, not checked: at the coarse spacing it moves by a factor of 2 with
+    round-off (the .json's "why")."""
     os.makedirs(args.out, exist_ok=True)
     meta = json.load(open(args.reference))
     result = run(args, [args.case, "-output_dir", args.out, "-time_end", str(meta["window"][1])] + args.extra,
@@ -286,21 +351,26 @@ def check_peak(args):
     if result.returncode != 0:
         return checks
     times, p = read_probe(os.path.join(args.out, "probes.csv"), meta["probe"])
-    window = [(v, t) for t, v in zip(times, p) if meta["window"][0] <= t <= meta["window"][1]]
-    peak, at = max(window)
-    low, high = meta["peak_pa"] * (1 - meta["band_fraction"]), meta["peak_pa"] * (1 + meta["band_fraction"])
-    print(f"peak: {meta['probe']} peaks at {peak:.0f} Pa at t = {at:.3f} s in [{meta['window'][0]}, "
-          f"{meta['window'][1]}] s; stored {meta['peak_pa']:.0f} Pa at {meta['peak_time_s']:.3f} s "
-          f"(band {low:.0f}-{high:.0f} Pa, +-{meta['time_band_s']} s; commit {meta['commit']})")
-    checks.append(("peak pressure within the stored band", low <= peak <= high, f"{peak:.0f} Pa"))
-    checks.append(("peak time within the stored band", abs(at - meta["peak_time_s"]) <= meta["time_band_s"],
-                   f"{at:.3f} s"))
+    f = impact_figures(times, p, meta["window"], meta["envelope_bin_s"])
+    print(f"impact: {meta['probe']} in [{meta['window'][0]}, {meta['window'][1]}] s: impulse {f['impulse']:.1f} Pa s "
+          f"(stored {meta['impulse_pa_s']:.1f}), centroid {f['centroid']:.4f} s (stored {meta['centroid_time_s']:.4f}), "
+          f"{1000 * meta['envelope_bin_s']:g} ms envelope {f['envelope']:.0f} Pa at {f['envelope_at']:.3f} s "
+          f"(stored {meta['envelope_max_pa']:.0f}), largest sample {f['peak']:.0f} Pa at {f['peak_at']:.3f} s; "
+          f"commit {meta['commit']}")
+    def within(value, stored, fraction):
+        return abs(value / stored - 1) <= fraction, f"{value:.1f} against {stored:.1f}: {100 * (value / stored - 1):+.1f} % (band {100 * fraction:.0f} %)"
+    checks.append(("impulse within the stored band", *within(f["impulse"], meta["impulse_pa_s"],
+                                                             meta["impulse_band_fraction"])))
+    checks.append(("envelope maximum within the stored band", *within(f["envelope"], meta["envelope_max_pa"],
+                                                                      meta["envelope_band_fraction"])))
+    checks.append(("centroid time within the stored band",
+                   abs(f["centroid"] - meta["centroid_time_s"]) <= meta["time_band_s"], f"{f['centroid']:.4f} s"))
     return checks
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak"])
+    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak", "energy"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -316,7 +386,8 @@ def main():
     parser.add_argument("--gravity", type=float, default=9.81)
     args = parser.parse_args()
     args.extra = args.run_options.split()
-    modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "errors": check_errors, "reference": check_reference, "peak": check_peak}
+    modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "errors": check_errors, "reference": check_reference, "peak": check_peak,
+             "energy": check_energy}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

@@ -19,6 +19,14 @@ add_test(NAME regression-np2-dt-change
                  --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/dt_change)
 set_tests_properties(regression-np2-dt-change PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 
+# output.energy_budget (issue 12): the terms add up to the energy's change at every step, and a
+# restart continues the budget.
+add_test(NAME regression-np2-energy-budget
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} energy --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/free_decay_coarse.yaml --out ${RUN_DIR}/energy_budget)
+set_tests_properties(regression-np2-energy-budget PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+
 add_test(NAME regression-np2-bad-input
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} errors --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
@@ -63,8 +71,10 @@ else()
   message(STATUS "pvpython not found: the ParaView reader test is left out (scripts/install-deps.sh installs it)")
 endif()
 
-# A validation case as a regression: the coarse SPHERIC Test 10 run's second Sensor-1 impact
-# (largest pressure in the stored window) within the stored band of the stored value.
+# A validation case as a regression: the coarse SPHERIC Test 10 run's second Sensor-1 impact: its
+# impulse, 5 ms envelope maximum and centroid time within the stored bands (the .json gives the
+# spread of five runs that differ by round-off; the single largest sample moved from 1760 to 4401 Pa
+# among them, so it is printed, not checked).
 add_test(NAME regression-np2-spheric10-impact
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} peak --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
