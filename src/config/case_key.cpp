@@ -305,6 +305,12 @@ void addOutput(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.probe_footprint; }));
   keys.push_back(bound(number("output.probe_radius", "l0", 2.1, positive(), "radius of a sphere probe's averaging sphere"),
                        [](auto &c) -> auto & { return c.probe_radius; }));
+  keys.push_back(bound(flag("output.energy_budget", false,
+                            "write energy.csv: the fluid's mechanical energy in the tank frame and what each part "
+                            "of the step changed (body force, viscosity, collisions, pressure, wall clamps, pressure "
+                            "clamp); totals in summary.json. Cost: a few passes over the fluid a step, and one more "
+                            "gradient where the pressure clamp acts"),
+                       [](auto &c) -> auto & { return c.energy_budget; }));
   keys.push_back(bound(wholeNumber("output.progress_every", "steps", 0, nonNegative(),
                                    "progress line interval (0: about 100 lines per run)"),
                        [](auto &c) -> auto & { return c.progress_every; }));

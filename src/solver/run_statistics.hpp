@@ -1,6 +1,8 @@
 #pragma once
 // RunStatistics: per-step health figures reduced over all ranks, and their run-long extremes,
 // from which the progress line and summary.json are written.
+#include "solver/energy_budget.hpp"
+
 #include <cstdint>
 #include <limits>
 
@@ -19,6 +21,7 @@ struct StepFigures {
   double imbalance = 1.0;    ///< max over mean of the work per rank at the step's start
   double dt = 0.0;           ///< s, the step's time step
   bool repartitioned = false; ///< the cells were re-partitioned at the step's start
+  EnergyBudget energy;        ///< output.energy_budget only: the step's energy terms (J, all ranks)
 };
 
 struct RunStatistics {

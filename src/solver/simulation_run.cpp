@@ -147,7 +147,34 @@ struct RunTotals {
   double ghosts_mean = 0.0;
   double imbalance_mean = 0.0; ///< max over mean of the per-rank work, averaged over the steps
   bool completed = false;      ///< reached time.end (false: stopped by a signal)
+  EnergyBudget energy;         ///< output.energy_budget: the run's terms, the energy at its end
+  double energy_initial = 0.0; ///< J, E at the first step's start
 };
+
+/// energy.csv's columns after time: the energy, its change since the start, the terms summed
+/// since the start (solver/energy_budget.hpp) and what they leave unbooked (a rotating tank's
+/// turning of gravity; rounding otherwise).
+std::vector<SeriesColumn> energyColumns() {
+  std::vector<SeriesColumn> c{{"kinetic_J", "%.9g"}, {"potential_J", "%.12g"}, {"total_J", "%.12g"}, {"change_J", "%.9g"}};
+  for (std::size_t t = 0; t < kEnergyTermCount; ++t)
+    c.push_back({std::string(energyTermName(static_cast<EnergyTerm>(t))) + "_J", "%.9g"});
+  c.push_back({"pressure_clamp_J", "%.9g"});
+  c.push_back({"unbooked_J", "%.9g"});
+  return c;
+}
+
+std::vector<double> energyRow(const EnergyBudget &run, double initial) {
+  const double change = run.total() - initial;
+  std::vector<double> row{run.kinetic, run.potential, run.total(), change};
+  double booked = 0.0;
+  for (double term : run.change) {
+    row.push_back(term);
+    booked += term;
+  }
+  row.push_back(run.pressure_clamp);
+  row.push_back(change - booked);
+  return row;
+}
 
 /// Peak resident memory of this process in MB (Linux reports ru_maxrss in kB).
 double peakRssMb() {
@@ -183,6 +210,8 @@ struct LoopState {
   double ghost_sum = 0.0, imbalance_sum = 0.0, earlier_wall_time = 0.0;
   double next_probe = 0.0, next_output = 0.0, next_checkpoint = 0.0;
   std::vector<double> stage_seconds; ///< of the run before a restart
+  EnergyBudget energy;               ///< output.energy_budget: the terms since t = 0
+  double energy_initial = 0.0;       ///< J, E at the first step's start
 
   /// The totals and the stage timers' seconds (as "stage_seconds_<Stage>"), by name.
   std::vector<NamedValue> pack(const std::vector<double> &timer_seconds) const {
@@ -203,6 +232,11 @@ struct LoopState {
                                  {"min_dt", stats.min_dt}};
     for (std::size_t s = 0; s < kStageCount; ++s)
       v.push_back({stageKey(s), s < timer_seconds.size() ? timer_seconds[s] : 0.0});
+    v.push_back({"energy_initial", energy_initial});
+    v.push_back({"energy_kinetic", energy.kinetic});
+    v.push_back({"energy_potential", energy.potential});
+    v.push_back({"energy_pressure_clamp", energy.pressure_clamp});
+    for (std::size_t t = 0; t < kEnergyTermCount; ++t) v.push_back({energyKey(t), energy.change[t]});
     return v;
   }
   void unpack(const std::vector<NamedValue> &saved, const std::string &path) {
@@ -228,9 +262,23 @@ struct LoopState {
     stats.min_dt = get("min_dt");
     stage_seconds.clear();
     for (std::size_t s = 0; s < kStageCount; ++s) stage_seconds.push_back(get(stageKey(s)));
+    // the energy totals came later: a checkpoint without them restarts the budget at 0
+    const auto getOrZero = [&](const std::string &name) {
+      for (const NamedValue &v : saved)
+        if (v.name == name) return v.value;
+      return 0.0;
+    };
+    energy_initial = getOrZero("energy_initial");
+    energy.kinetic = getOrZero("energy_kinetic");
+    energy.potential = getOrZero("energy_potential");
+    energy.pressure_clamp = getOrZero("energy_pressure_clamp");
+    for (std::size_t t = 0; t < kEnergyTermCount; ++t) energy.change[t] = getOrZero(energyKey(t));
   }
 
 private:
+  static std::string energyKey(std::size_t t) {
+    return std::string("energy_") + energyTermName(static_cast<EnergyTerm>(t));
+  }
   static std::string stageKey(std::size_t s) {
     return std::string("stage_seconds_") + StageTimers::name(static_cast<Stage>(s));
   }
@@ -273,8 +321,15 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
       << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
       << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
       << "  \"repartitions\": " << stepper.repartitions() << ",\n"
-      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n"
-      << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
+      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n";
+  if (config.energy_budget) {
+    const std::vector<SeriesColumn> names = energyColumns();
+    const std::vector<double> row = energyRow(totals.energy, totals.energy_initial);
+    out << "  \"energy_budget\": {\"initial_J\": " << totals.energy_initial;
+    for (std::size_t c = 0; c < names.size(); ++c) out << ", \"" << names[c].name << "\": " << row[c];
+    out << "},\n";
+  }
+  out      << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
       << "  \"stage_seconds_max_rank\": {";
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     out << (s ? ", " : "") << "\"" << StageTimers::name(static_cast<Stage>(s)) << "\": " << stage_seconds[s];
@@ -318,6 +373,9 @@ public:
     if (!config.restart.empty()) restore();
     m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, config.gauges, comm,
                                                  config.restart.empty() ? -1.0 : m_stepper.time());
+    if (config.energy_budget)
+      m_energy_file = std::make_unique<SeriesFile>(config.output_dir + "/energy.csv", energyColumns(), comm,
+                                                   config.restart.empty() ? -1.0 : m_stepper.time());
   }
 
   void run();
@@ -326,6 +384,7 @@ private:
   void restore();
   void announce() const;
   void afterStep(const StepFigures &figures);
+  void bookEnergy(const EnergyBudget &step);
   void progress(const StepFigures &figures, double courant) const;
   void writeFields();
   void checkpoint(const char *why);
@@ -338,6 +397,7 @@ private:
   WaveGauges m_gauges;
   FieldSelection m_fields;
   std::unique_ptr<ProbeRecorder> m_recorder;
+  std::unique_ptr<SeriesFile> m_energy_file; ///< output.energy_budget only
   std::unique_ptr<FieldWriter> m_writer;
   std::unique_ptr<XdmfWriter> m_index; ///< rank 0 only
   LoopState m_loop;
@@ -417,6 +477,8 @@ void SimulationRun::run() {
   const long run_steps = std::max<long>(1, m_loop.stats.steps);
   m_totals.ghosts_mean = m_loop.stats.steps > 0 ? m_loop.ghost_sum / run_steps : 0.0;
   m_totals.imbalance_mean = m_loop.stats.steps > 0 ? m_loop.imbalance_sum / run_steps : 1.0;
+  m_totals.energy = m_loop.energy;
+  m_totals.energy_initial = m_loop.energy_initial;
   writeSummary(m_config, m_comm, m_stepper, m_loop.stats, m_totals);
   if (m_comm.isRoot()) {
     std::printf("mpslosh: %s after %s; output in %s (probes.csv, summary.json%s, checkpoints/)\n",
@@ -433,6 +495,7 @@ void SimulationRun::afterStep(const StepFigures &figures) {
   m_loop.stats.add(figures, courant);
   m_loop.ghost_sum += m_comm.sum(m_stepper.ghostCount()) / m_comm.size();
   m_loop.imbalance_sum += figures.imbalance;
+  if (m_energy_file) bookEnergy(figures.energy);
   if (figures.repartitioned && m_comm.isRoot()) {
     std::printf("step %7ld  t = %8.4f s  repartitioned: work max/mean was %.3f (repartition %d)\n", m_stepper.step(),
                 m_stepper.time(), figures.imbalance, m_stepper.repartitions());
@@ -450,6 +513,16 @@ void SimulationRun::afterStep(const StepFigures &figures) {
   if (m_config.checkpoint_every > 0 && isDue(t, m_config.checkpoint_every, dt, m_loop.next_checkpoint))
     checkpoint("interval");
   progress(figures, courant);
+}
+
+void SimulationRun::bookEnergy(const EnergyBudget &step) {
+  if (m_loop.stats.steps == 1) { // the first step of the run from t = 0: E at its start
+    double booked = 0.0;
+    for (double term : step.change) booked += term;
+    m_loop.energy_initial = step.total() - booked;
+  }
+  m_loop.energy.accumulate(step);
+  m_energy_file->record(m_stepper.time(), energyRow(m_loop.energy, m_loop.energy_initial));
 }
 
 void SimulationRun::progress(const StepFigures &figures, double courant) const {
@@ -478,8 +551,10 @@ void SimulationRun::writeFields() {
 
 void SimulationRun::checkpoint(const char *why) {
   ScopedStage stage(m_stepper.timers(), Stage::Checkpoint);
-  if (m_comm.any(!m_recorder->intact()))
-    throw Error("cannot write " + m_config.output_dir + "/probes.csv (disk full?); no checkpoint written at step " +
+  const bool energy_lost = m_comm.any(m_energy_file && !m_energy_file->intact());
+  if (m_comm.any(!m_recorder->intact()) || energy_lost)
+    throw Error("cannot write " + m_config.output_dir + (energy_lost ? "/energy.csv" : "/probes.csv") +
+                " (disk full?); no checkpoint written at step " +
                 std::to_string(m_stepper.step()));
   CheckpointState state = m_stepper.checkpointState();
   LoopState saved = m_loop;

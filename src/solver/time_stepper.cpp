@@ -33,6 +33,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_pressure(m_comm, m_operators) {
   m_dt = config.dt;
   m_previous_dt = config.dt;
+  m_energy_budget = config.energy_budget;
   createParticles();
 }
 
@@ -397,9 +398,14 @@ PressureSolveReport TimeStepper::solvePressure() {
   const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors, m_rhs);
   if (m_config.mps.clamp_negative_pressure) {
     auto &p = m_particles.pressure();
+    if (m_energy_budget) m_unclamped_pressure.assign(p.begin(), p.begin() + static_cast<long>(m_particles.ownedCount()));
     for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) p[i] = std::max(0.0, p[i]);
   }
   m_halo.gather(m_particles.pressure());
+  if (m_energy_budget && m_config.mps.clamp_negative_pressure) {
+    m_unclamped_pressure.resize(m_particles.size());
+    m_halo.gather(m_unclamped_pressure);
+  }
   return report;
 }
 
@@ -439,6 +445,7 @@ void TimeStepper::updateDummyGradient() {
 }
 
 void TimeStepper::correct() {
+  if (m_energy_budget && m_config.mps.clamp_negative_pressure) keepUnclampedCorrection();
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   const double dt = m_dt, rho = m_config.density;
@@ -460,8 +467,13 @@ double TimeStepper::enforceWalls() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   double clamps = 0;
+  if (m_energy_budget) { // the clamps' changes, for the budget
+    m_clamp_velocity_change.assign(m_particles.ownedCount(), Vec3{});
+    m_clamp_position_change.assign(m_particles.ownedCount(), Vec3{});
+  }
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.isFluid(i)) continue;
+    const Vec3 x_before = x[i], u_before = u[i];
     bool clamped = false;
     for (int d = 0; d < 3; ++d) {
       if (x[i][d] < 0.0) {
@@ -475,8 +487,67 @@ double TimeStepper::enforceWalls() {
       }
     }
     clamps += clamped ? 1 : 0;
+    if (clamped && m_energy_budget) {
+      m_clamp_velocity_change[i] = u[i] - u_before;
+      m_clamp_position_change[i] = x[i] - x_before;
+    }
   }
   return clamps;
+}
+
+double TimeStepper::particleMass() const { return m_config.density * std::pow(m_config.spacing, 3); }
+
+void TimeStepper::keepUnclampedCorrection() {
+  // eq. (5) and eq. (2) with the pressure before the clamp: the clamp's share of the budget
+  const auto &x = m_particles.position();
+  m_unclamped_change.assign(m_particles.ownedCount(), Vec3{});
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (m_particles.isFluid(i))
+      m_unclamped_change[i] = (-m_dt / m_config.density) * m_operators.pressureGradient(x, m_unclamped_pressure,
+                                                                                          m_particles.kind(),
+                                                                                          m_neighbors.narrow, i,
+                                                                                          m_dummy_gradient[i]);
+}
+
+EnergyBudget TimeStepper::reduceEnergy() const {
+  // solver/energy_budget.hpp. A part s of the step changes u by du_s and the kinetic energy by
+  // m ubar . du_s, ubar = (u^n + u^{n+1}) / 2: the shares add up to the step's change exactly.
+  // The potential energy changes by -m g_t . (x^{n+1} - x^n): gravity's work, booked to the body
+  // force, but for the wall clamps' moves. The body force's du is what the others leave.
+  const auto &x = m_particles.position();
+  const auto &u = m_particles.velocity();
+  const Vec3 &g = m_kinematics.gravity_tank;
+  const bool viscous = m_viscous_change.size() >= m_particles.ownedCount() && m_config.viscosity > 0;
+  const bool clamp_share = m_config.mps.clamp_negative_pressure && !m_unclamped_change.empty();
+  std::vector<double> local(3 + kEnergyTermCount, 0.0); // kinetic, potential, clamp share, terms
+  auto term = [&](EnergyTerm t) -> double & { return local[3 + static_cast<std::size_t>(t)]; };
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    const Vec3 mean_velocity = 0.5 * (m_start_velocity[i] + u[i]);
+    const Vec3 viscous_change = viscous ? m_viscous_change[i] : Vec3{};
+    const Vec3 pressure_change = (-m_dt / m_config.density) * m_pressure_gradient[i];
+    const Vec3 &collision_change = m_collision_change[i];
+    const Vec3 &clamp_change = m_clamp_velocity_change[i];
+    const Vec3 body_change = u[i] - m_start_velocity[i] - viscous_change - collision_change - pressure_change -
+                             clamp_change;
+    local[0] += 0.5 * norm2(u[i]);
+    local[1] -= dot(g, x[i]);
+    if (clamp_share) local[2] += dot(mean_velocity, pressure_change - m_unclamped_change[i]);
+    term(EnergyTerm::BodyForce) +=
+        dot(mean_velocity, body_change) - dot(g, x[i] - m_start_position[i] - m_clamp_position_change[i]);
+    term(EnergyTerm::Viscosity) += dot(mean_velocity, viscous_change);
+    term(EnergyTerm::Collisions) += dot(mean_velocity, collision_change);
+    term(EnergyTerm::Pressure) += dot(mean_velocity, pressure_change);
+    term(EnergyTerm::WallClamps) += dot(mean_velocity, clamp_change) - dot(g, m_clamp_position_change[i]);
+  }
+  const std::vector<double> global = m_comm.sum(local);
+  const double m = particleMass();
+  EnergyBudget e;
+  e.kinetic = m * global[0];
+  e.potential = m * global[1];
+  e.pressure_clamp = m * global[2];
+  for (std::size_t t = 0; t < kEnergyTermCount; ++t) e.change[t] = m * global[3 + t];
+  return e;
 }
 
 std::string TimeStepper::describeFastest(double displacement) const {
@@ -524,6 +595,7 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   f.max_density_ratio = global[3];
   f.bad_particle = global[4];
   f.wall_clamps = m_comm.sum(wall_clamps);
+  if (m_energy_budget) f.energy = reduceEnergy();
   return f;
 }
 

@@ -119,6 +119,10 @@ private:
   double densityTimeScale() const;
   void correct();
   double enforceWalls();
+  /// output.energy_budget: the correction's velocity change had the pressure not been clamped.
+  void keepUnclampedCorrection();
+  double particleMass() const; ///< rho l0^3
+  EnergyBudget reduceEnergy() const; ///< the step's terms and the energy at its end, over all ranks
   StepFigures reduceFigures(double wall_clamps) const;
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step, the last step cut to end on time.end).
@@ -164,6 +168,10 @@ private:
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
+  bool m_energy_budget = false;         ///< output.energy_budget
+  std::vector<Vec3> m_clamp_velocity_change, m_clamp_position_change; ///< owned: enforceWalls (energy budget)
+  std::vector<Vec3> m_unclamped_change; ///< owned: -dt grad P / rho before the clamp (energy budget)
+  std::vector<double> m_unclamped_pressure; ///< owned and ghost, before the clamp (energy budget only)
   long m_list_rebuilds = 0; ///< steps whose collisions moved a particle more than half the list skin
 };
 
