@@ -12,10 +12,11 @@ error against the case's reference:
                  at probe P over 0.3-0.6 s (and the step-to-step alternation, reported beside it)
   surge_linear   small surge (cases/surge_linear_small_coarse.yaml): |forced amplitude at P / linear
                  theory - 1| (scripts/validate.py; the phase error is reported beside it)
-  spheric10      SPHERIC Test 10 (cases/roll_spheric10_coarse.yaml): mean |peak error| of Sensor-1
-                 impacts 1-4 against the experiment (scripts/validate.py)
+  spheric10      SPHERIC Test 10 (cases/roll_spheric10_coarse.yaml): mean |impulse error| of Sensor-1
+                 impacts 1-4 against the experiment (scripts/validate.py; the peak errors beside it)
 Swept: the spacing l0, the Laplacian radius (mps.re_laplacian: 2.1, 3.1, 4.01 l0), the PPE tolerance
-(-ppe_ksp_rtol) and the AMG operator (-ppe_amg_stencil wide | narrow).
+(-ppe_ksp_rtol) and the AMG operator (-ppe_amg_stencil wide; narrow is the default).
+--rescore measures the errors of the runs already made again (after a change of the metric).
 
 Writes DIR/results.json and DIR/results.csv (one row per configuration: wall time, microseconds per
 fluid particle-step, steps, KSP iterations, peak memory per rank, the stage breakdown, the error)
@@ -47,7 +48,7 @@ def variants(suite):
     radii = [("re4.01", ["-mps_re_laplacian", "4.01"]), ("re3.1", ["-mps_re_laplacian", "3.1"]),
              ("re2.1", ["-mps_re_laplacian", "2.1"])]
     solvers = [("rtol1e-8", ["-ppe_ksp_rtol", "1e-8"]), ("rtol1e-6", ["-ppe_ksp_rtol", "1e-6"]),
-               ("narrow", ["-ppe_amg_stencil", "narrow"])]
+               ("wide", ["-ppe_amg_stencil", "wide"])]
     spacings = [1.0] if suite == "quick" else [1.0, 0.8, 0.64]
     out = []
     for factor in spacings:
@@ -102,10 +103,16 @@ def error_of(case, run_dir):
         ref = metrics["P"]["reference"]
         return {"error": abs(ref["amplitude_error_rel"]), "error_what": "|amplitude at P / theory - 1|",
                 "phase_error_deg": ref["phase_error_deg"]}
+    # the impulse of each impact, not its single largest sample, which moves by a factor of 2 with
+    # round-off at the coarse spacing (tests/data/roll_spheric10_coarse_impact.json)
     impacts = metrics["Sensor1"]["reference"]["impacts"]
-    errors = [abs(i["peak_error_rel"]) for i in impacts[:4] if i.get("peak_error_rel") is not None]
+    errors = [abs(i["impulse_error_rel"]) for i in impacts[:4] if i.get("impulse_error_rel") is not None]
+    peaks = [abs(i["peak_error_rel"]) for i in impacts[:4] if i.get("peak_error_rel") is not None]
     return {"error": sum(errors) / len(errors) if errors else math.nan,
-            "error_what": "mean |peak error| of impacts 1-4", "impact_errors": [i.get("peak_error_rel") for i in impacts[:4]],
+            "error_what": "mean |impulse error| of impacts 1-4",
+            "impulse_errors": [i.get("impulse_error_rel") for i in impacts[:4]],
+            "peak_error_mean": sum(peaks) / len(peaks) if peaks else math.nan,
+            "impact_errors": [i.get("peak_error_rel") for i in impacts[:4]],
             "impact_time_errors_s": [i.get("time_error_s") for i in impacts[:4]]}
 
 
@@ -165,6 +172,8 @@ def main():
     parser.add_argument("--only", default=None, help="comma-separated configuration names")
     parser.add_argument("--binary", default=os.path.join(ROOT, "build", "mpslosh"))
     parser.add_argument("--dry-run", action="store_true", help="list the configurations only")
+    parser.add_argument("--rescore", action="store_true",
+                        help="measure the errors of the runs in OUT/results.json again (no new runs)")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     prefix = args.png_prefix or os.path.join(args.out, "pareto_")
@@ -174,6 +183,12 @@ def main():
         configs = [c for c in configs if c[0] in keep]
     results_path = os.path.join(args.out, "results.json")
     rows = json.load(open(results_path)) if os.path.exists(results_path) else []
+    if args.rescore:
+        for r in rows:
+            if "failed" not in r:
+                r.update(error_of(r["case"], os.path.join(args.out, f"{r['case']}_{r['name']}")))
+        with open(results_path, "w") as f:
+            json.dump(rows, f, indent=1)
     done = {(r["case"], r["name"]) for r in rows if "failed" not in r}
     for case in args.cases.split(","):
         for name, factor, options in configs:

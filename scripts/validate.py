@@ -59,6 +59,24 @@ def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):
 
 # ---------------------------------------------------------------- cases
 
+def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
+    """An impact's load, steadier than its single largest sample (which moves by a factor of 2 with
+    round-off at the coarse spacing: tests/data/roll_spheric10_coarse_impact.json): the impulse over
+    [t_imp - before, t_imp + after] and the largest 5 ms mean, of the run and of the measurement
+    (the mean of its 5 ms upper and lower envelopes)."""
+    m = (t >= t_imp - before) & (t <= t_imp + after)
+    bins = np.floor(t[m] / 0.005)
+    means = [p[m][bins == b].mean() for b in np.unique(bins)]
+    upper, lower = ref[ref[:, 2] == 1], ref[ref[:, 2] != 1]
+    tr = upper[:, 0]
+    mid = 0.5 * (upper[:, 1] + np.interp(tr, lower[:, 0], lower[:, 1]))
+    mr = (tr >= t_imp - before) & (tr <= t_imp + after)
+    impulse, impulse_ref = float(np.trapz(p[m], t[m])), float(np.trapz(mid[mr], tr[mr]))
+    return {"impulse_window_s": [t_imp - before, t_imp + after], "impulse_Pa_s": impulse,
+            "reference_impulse_Pa_s": impulse_ref, "impulse_error_rel": impulse / impulse_ref - 1,
+            "max_5ms_mean_Pa": float(max(means)), "reference_max_5ms_midline_Pa": float(mid[mr].max())}
+
+
 def spheric(data, config, ref_dir):
     t, p = data["time"], data["Sensor1"]
     path = os.path.join(ref_dir, "spheric-test10-roll-sloshing", "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv")
@@ -72,7 +90,8 @@ def spheric(data, config, ref_dir):
         k = int(np.argmax(p[m]))
         impacts.append({"reference_time_s": t_imp, "reference_peak_Pa": p_imp, "time_s": float(t[m][k]),
                         "peak_Pa": float(p[m][k]), "time_error_s": float(t[m][k] - t_imp),
-                        "peak_error_Pa": float(p[m][k] - p_imp), "peak_error_rel": float(p[m][k] / p_imp - 1)})
+                        "peak_error_Pa": float(p[m][k] - p_imp), "peak_error_rel": float(p[m][k] / p_imp - 1),
+                        **impact_load(t, p, ref, t_imp)})
     t1 = min(t[-1], t_ref[-1])
     upper = ref[:, 2] == 1  # even rows: the upper envelope (window maxima)
     envelope = {"window_s": [0.5, t1], "what": "RMS of run minus measured upper envelopes (5 ms bin maxima)",
