@@ -94,7 +94,9 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-amg_stencil", stencil, sizeof stencil, nullptr));
   PetscCheck(std::string(stencil) == "wide" || std::string(stencil) == "narrow", m_comm.raw(), PETSC_ERR_ARG_WRONG,
              "-ppe_amg_stencil must be wide or narrow");
-  m_amg_narrow = std::string(stencil) == "narrow";
+  // at re_laplacian = re_gradient the narrow operator is the matrix itself: no second one
+  m_amg_narrow = std::string(stencil) == "narrow" &&
+                 m_operators.laplacianWeight().re > m_operators.gradientWeight().re * (1 + 1e-12);
   PetscInt setup_every = 1;
   PetscBool set = PETSC_FALSE;
   PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
