@@ -80,3 +80,31 @@ def response_curve(omega_ratio, mean_peak, largest_peak, probe, title, png):
     fig.savefig(png, dpi=120)
     plt.close(fig)
 
+
+
+def energy_budget(runs, title, png):
+    """The energy budget of one or more runs (label, energy.csv columns as arrays): the change of
+    E since the start and the terms that add up to it (top), the kinetic energy (bottom)."""
+    plt = pyplot()
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 7), dpi=110, sharex=True)
+    styles = ["-", "--", ":", "-."]
+    terms = ["body_force_J", "pressure_J", "collisions_J", "wall_clamps_J", "viscosity_J", "pressure_clamp_J"]
+    colors = dict(zip(terms, ["tab:green", "tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink"]))
+    for k, (label, e) in enumerate(runs):
+        ls = styles[k % len(styles)]
+        t = e["time"]
+        top.plot(t, e["change_J"], ls, color="black", lw=1.2, label=f"{label}: change of E")
+        for name in terms:
+            if name in e and np.any(np.abs(e[name]) > 1e-9 * np.max(np.abs(e["total_J"]))):
+                top.plot(t, e[name], ls, color=colors[name], lw=0.9, label=f"{label}: {name[:-2]}")
+        bottom.plot(t, e["kinetic_J"], ls, color="tab:blue", lw=0.9, label=f"{label}: kinetic")
+    top.set_ylabel("energy since t = 0 (J)")
+    bottom.set_ylabel("kinetic energy (J)")
+    bottom.set_xlabel("time (s)")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=7, ncol=2)
+    top.set_title(title)
+    fig.tight_layout()
+    fig.savefig(png)
+    plt.close(fig)

@@ -308,13 +308,16 @@ def test_plots_write_png_files():
             ("histories", lambda png: plots.time_histories([("P", "pressure (Pa)", t, y, (t, 0.9 * y, "ref"))], "x", png)),
             ("probe", lambda png: plots.probe_history(t, y, "P", metrics.period_maxima(t, y, 1.0), "x", png)),
             ("runs", lambda png: plots.stacked_runs([(t, y, "a"), (t, -y, "b")], None, png)),
-            ("response", lambda png: plots.response_curve([0.9, 1.0], [1.0, 2.0], [1.5, 2.5], "P", "x", png))):
+            ("response", lambda png: plots.response_curve([0.9, 1.0], [1.0, 2.0], [1.5, 2.5], "P", "x", png)),
+            ("energy", lambda png: plots.energy_budget([("a", {"time": t, "change_J": -0.1 * t, "total_J": 10 - 0.1 * t,
+                                                              "kinetic_J": 0.5 + 0.5 * y, "pressure_J": -0.1 * t,
+                                                              "body_force_J": 0 * t})], "x", png))):
         png = os.path.join(TMP, name + ".png")
         draw(png)
         with open(png, "rb") as f:
             assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
         written.append(name)
-    assert len(written) == 4
+    assert len(written) == 5
 
 
 def main(names):
