@@ -222,6 +222,7 @@ def check_errors(args):
     empty = write(os.path.join(out, "empty.yaml"), "")
     binary = write(os.path.join(out, "binary.yaml"), b"\x7fELF\x02\x01\x01" + bytes(range(256)) * 4, "wb")
     short = [args.case, "-output_dir", os.path.join(out, "run"), "-time_end", "0.005"]
+    failing = [args.case, "-output_dir", os.path.join(out, "failing"), "-time_end", "0.04", "-gravity", "300"]
     valid = os.path.join(out, "valid")  # a finished run: its folder, its checkpoint
     prepared = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300)
     motion = {name: write(os.path.join(out, name + ".csv"), "time,surge\n" + rows) for name, rows in (
@@ -255,6 +256,8 @@ def check_errors(args):
         ("motion file ends before the run", short + ["-motion_file", motion["short_motion"]],
          "ends at t = 0.003 s, before time.end = 0.005 s"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
+        ("a step that fails saves the step before it", failing + ["-time_dt", "0.02"],
+         "the last good step (0, t = 0 s) is in "),
         ("restart from nothing", short + ["-restart", os.path.join(out, "no_such_run")], "no such file or folder"),
         ("restart with another spacing", short + ["-restart", valid, "-particles_spacing", "0.02"],
          "must stay the same"),
@@ -281,6 +284,10 @@ def check_errors(args):
             checks.append((name, False, "hung (no exit within 300 s)"))
             continue
         checks.append(one_line(name, result, expected))
+    last_good = os.path.join(out, "failing", "checkpoints", "checkpoint_0000000.h5")
+    resumed = run(args, failing + ["-time_dt", "0.001", "-restart", last_good], timeout=300)
+    checks.append(("... and it continues with a smaller time.dt", resumed.returncode == 0 and
+                   read_summary(os.path.join(out, "failing"))["simulated_time"] >= 0.04 - 1e-9, resumed.stderr[-300:]))
     rerun = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300, force=False)
     checks.append(one_line("output folder that holds a finished run (no -force)", rerun,
                            f"output folder '{valid}' holds a finished run"))

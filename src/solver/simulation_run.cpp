@@ -388,6 +388,9 @@ private:
   void progress(const StepFigures &figures, double courant) const;
   void writeFields();
   void checkpoint(const char *why);
+  /// After a step failed: the checkpoint of the step before it; returns the sentence that says
+  /// where it is and how to go on.
+  std::string saveLastGoodStep();
 
   const CaseConfig &m_config;
   Communicator m_comm;
@@ -411,11 +414,10 @@ void SimulationRun::restore() {
   const std::string path = resolveCheckpoint(m_config.restart);
   ParticleSet particles;
   const CheckpointState state = readCheckpoint(path, particles, m_comm);
-  if (state.spacing != m_config.spacing || state.dt != m_config.dt)
+  // time.dt may change (a smaller one after a failed step); the lattice may not
+  if (state.spacing != m_config.spacing)
     throw ConfigError("-restart: " + path + " was written with l0 = " + std::to_string(state.spacing) +
-                      " m, dt = " + std::to_string(state.dt) + " s; this run has l0 = " +
-                      std::to_string(m_config.spacing) + " m, dt = " + std::to_string(m_config.dt) +
-                      " s (both must stay the same)");
+                      " m; this run has l0 = " + std::to_string(m_config.spacing) + " m (it must stay the same)");
   if (state.time > m_config.time_end * (1 + 1e-12))
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");
@@ -460,7 +462,11 @@ void SimulationRun::run() {
   const double wall_interval = 60.0 * m_config.checkpoint_wall_minutes;
   m_last_checkpoint_wall = MPI_Wtime();
   while (!m_stepper.finished() && !stopped) {
-    afterStep(m_stepper.advance());
+    try {
+      afterStep(m_stepper.advance());
+    } catch (const SimulationError &e) { // every rank throws together (the checks are reduced)
+      throw SimulationError(std::string(e.what()) + "; " + saveLastGoodStep());
+    }
     // one reduction a step for both: 1 = a stop signal, 2 = the wall-clock interval is due (rank clocks differ)
     const bool wall_due = wall_interval > 0 && MPI_Wtime() - m_last_checkpoint_wall >= wall_interval;
     const std::int64_t due = m_comm.max(static_cast<std::int64_t>((g_stop_signal != 0 ? 1 : 0) | (wall_due ? 2 : 0)));
@@ -547,6 +553,19 @@ void SimulationRun::writeFields() {
   rootCollective(m_comm, [&] {
     if (m_index) m_index->add(record, pose);
   });
+}
+
+std::string SimulationRun::saveLastGoodStep() {
+  const CheckpointState &state = m_stepper.lastGoodState();
+  LoopState saved = m_loop; // its totals end with the last good step: the failing one added none
+  saved.earlier_wall_time += MPI_Wtime() - m_started;
+  CheckpointState with_totals = state;
+  with_totals.totals = saved.pack(m_stepper.timers().allSeconds());
+  const std::string path = writeCheckpoint(m_config.output_dir, m_stepper.lastGoodParticles(), with_totals, m_comm);
+  std::ostringstream s;
+  s << "the last good step (" << state.step << ", t = " << state.time << " s) is in " << path
+    << ": continue from it with -restart " << path << " (time.dt and time.courant may change on a restart)";
+  return s.str();
 }
 
 void SimulationRun::checkpoint(const char *why) {

@@ -72,6 +72,7 @@ std::int64_t TimeStepper::particlesOutsideTank() const {
 }
 
 StepFigures TimeStepper::advance() {
+  rememberStepStart();
   m_kinematics = m_motion.at(m_time);
   {
     ScopedStage stage(m_timers, Stage::Migrate);
@@ -149,6 +150,13 @@ StepFigures TimeStepper::advance() {
   return figures;
 }
 
+void TimeStepper::rememberStepStart() {
+  // the state a checkpoint at the end of the last step would have written; copied into the
+  // storage of the last copy (no allocation once the counts settle)
+  m_last_good_particles = m_particles;
+  m_last_good_state = checkpointState();
+}
+
 void TimeStepper::chooseNextDt(double max_velocity) {
   double next = m_config.dt;
   if (m_config.courant > 0 && max_velocity > 0)
@@ -219,6 +227,11 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_dt_origin_time = state.dt_origin_time;
   m_dt_origin_step = state.dt_origin_step;
   m_previous_dt = state.previous_dt;
+  if (m_dt > m_config.dt) { // a restart with a smaller time.dt: it holds from here on
+    m_dt = m_config.dt;
+    m_dt_origin_time = m_time;
+    m_dt_origin_step = m_step;
+  }
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
     m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step, ownedWork());

@@ -84,6 +84,10 @@ public:
 
   /// The state a checkpoint needs besides the particles (the run loop adds its totals).
   CheckpointState checkpointState() const;
+  /// The particles and the checkpoint state at the start of the step being taken (after the
+  /// last step that completed): what a run that fails inside a step saves.
+  const ParticleSet &lastGoodParticles() const { return m_last_good_particles; }
+  const CheckpointState &lastGoodState() const { return m_last_good_state; }
   /// Continues from a checkpoint: takes its particles (read by readCheckpoint), time, step and,
   /// on the writer's rank count, its owner map; otherwise partitions anew and migrates.
   void restore(ParticleSet particles, const CheckpointState &state);
@@ -126,6 +130,7 @@ private:
   StepFigures reduceFigures(double wall_clamps) const;
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step, the last step cut to end on time.end).
+  void rememberStepStart();
   void chooseNextDt(double max_velocity);
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
@@ -168,6 +173,8 @@ private:
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
+  ParticleSet m_last_good_particles; ///< a copy at the step's start (the storage is reused)
+  CheckpointState m_last_good_state;
   bool m_energy_budget = false;         ///< output.energy_budget
   std::vector<Vec3> m_clamp_velocity_change, m_clamp_position_change; ///< owned: enforceWalls (energy budget)
   std::vector<Vec3> m_unclamped_change; ///< owned: -dt grad P / rho before the clamp (energy budget)
