@@ -347,10 +347,11 @@ void addMps(std::vector<CaseKey> &keys) {
   keys.push_back(boundChoice(choice("mps.gradient", "conservative",
                                     {{"conservative", "eq. 5, P_i + P_j"},
                                      {"minimum", "P_j - min P"},
-                                     {"corrected", "C_i (P_j - P_i), Khayyer & Gotoh 2011"}},
+                                     {"corrected", "C_i (P_j - P_i), Khayyer & Gotoh 2011"},
+                                     {"corrected_minimum", "C_i (P_j - min P): corrective matrix, repulsive pairs"}},
                                     "pair pressure of the pressure gradient"),
                              std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
-                                                       GradientForm::Corrected},
+                                                       GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
   keys.push_back(bound(flag("mps.clamp_negative_pressure", true, "set negative pressure to 0 after each solve"),
                        [](auto &c) -> auto & { return c.mps.clamp_negative_pressure; }));

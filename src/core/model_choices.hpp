@@ -7,8 +7,9 @@ namespace mps {
 
 /// Which pair pressure the gradient model, eq. (5), sums: the paper's conservative P_j + P_i,
 /// Koshizuka et al.'s (1998) P_j - min(P) over the neighbourhood, which is always repulsive, or
-/// P_j - P_i with Khayyer & Gotoh's (2011) corrective matrix, exact for a linear field.
-enum class GradientForm { Conservative, Minimum, Corrected };
+/// P_j - P_i with Khayyer & Gotoh's (2011) corrective matrix, exact for a linear field, or the
+/// corrective matrix with Koshizuka's P_j - min(P), repulsive like eq. (5) (CorrectedMinimum).
+enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };

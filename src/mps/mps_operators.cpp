@@ -84,9 +84,19 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
   auto pressureOf = [&](std::size_t j, const Vec3 &rij) {
     return kind[j] == ParticleKind::Dummy ? std::max(0.0, p[i] + dot(dummy_gradient, rij)) : p[j];
   };
-  if (m_gradient_form == GradientForm::Corrected) {
+  const bool corrected = m_gradient_form == GradientForm::Corrected || m_gradient_form == GradientForm::CorrectedMinimum;
+  if (corrected) {
     // Khayyer & Gotoh (2011): C_i sum_j (P_j - P_i) W r_ij / r^2 with the corrective matrix
-    // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set
+    // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set.
+    // CorrectedMinimum sums P_j - min(P_i, P_j over the row) instead: every pair repels, as in
+    // eq. (5), at the price of exactness (the error is (P_i - min P) C_i sum W r_ij / r^2)
+    double base = p[i];
+    if (m_gradient_form == GradientForm::CorrectedMinimum)
+      for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+        const std::size_t j = narrow.index[k];
+        const Vec3 rij = x[j] - x[i];
+        if (norm2(rij) < m_wg.re * m_wg.re) base = std::min(base, pressureOf(j, rij));
+      }
     Mat3 moment;
     moment.a.fill(0.0);
     Vec3 sum;
@@ -96,7 +106,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       const double r2 = norm2(rij);
       if (r2 <= 0 || r2 >= m_wg.re * m_wg.re) continue;
       const double w = m_wg(std::sqrt(r2)) / r2;
-      sum += ((pressureOf(j, rij) - p[i]) * w) * rij;
+      sum += ((pressureOf(j, rij) - base) * w) * rij;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
     }

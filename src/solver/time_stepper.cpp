@@ -161,6 +161,15 @@ void TimeStepper::chooseNextDt(double max_velocity) {
   double next = m_config.dt;
   if (m_config.courant > 0 && max_velocity > 0)
     next = std::min(next, m_config.courant * m_config.spacing / max_velocity);
+  // a Courant limit that chases a blow-up would take millions of steps to reach time.end: stop
+  // at a speed no sloshing flow reaches (ARCHITECTURE.md, "Errors")
+  const double largest_side = std::max({m_config.tank_size.x, m_config.tank_size.y, m_config.tank_size.z});
+  const double blow_up_speed = kBlowUpSpeedFactor * std::sqrt(m_config.gravity * largest_side);
+  if (max_velocity > blow_up_speed)
+    throw SimulationError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
+                          " m/s, more than " + std::to_string(kBlowUpSpeedFactor) + " sqrt(g L) = " +
+                          std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
+                          "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
   next = std::min(next, 1.25 * m_dt); // a slow rise: the speed that allowed it may come back
   const double left = m_config.time_end - m_time;
   // land on time.end; a step that ends there up to rounding keeps its dt (no new origin)

@@ -131,6 +131,9 @@ private:
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step, the last step cut to end on time.end).
   void rememberStepStart();
+  /// A fluid speed above this times sqrt(g L) (L the largest tank side) stops the run: no
+  /// sloshing flow comes near it (a free fall the tank's height reaches sqrt(2 g H)), a blow-up does.
+  static constexpr double kBlowUpSpeedFactor = 20.0;
   void chooseNextDt(double max_velocity);
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;

@@ -62,7 +62,7 @@ TEST_CASE("Laplacian of quadratic fields is exact in the interior", "[laplacian]
   CHECK(std::abs(lap.z) < 1e-9);
 }
 
-TEST_CASE("gradient of a linear field is exact in the interior, both forms of eq. (5)", "[gradient]") {
+TEST_CASE("gradient of a linear field is exact in the interior, every form", "[gradient]") {
   const LatticeBlock block(4);
   const auto &x = block.x;
   const auto &list = block.list;
@@ -70,7 +70,8 @@ TEST_CASE("gradient of a linear field is exact in the interior, both forms of eq
   std::vector<double> p(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) p[i] = 1000.0 + 3000 * x[i].x - 2000 * x[i].y + 500 * x[i].z;
   const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
-  for (GradientForm form : {GradientForm::Conservative, GradientForm::Minimum}) {
+  for (GradientForm form : {GradientForm::Conservative, GradientForm::Minimum, GradientForm::Corrected,
+                            GradientForm::CorrectedMinimum}) {
     const MpsOperators ops(l0, re_g, re_l, form);
     const Vec3 g = ops.pressureGradient(x, p, kind, list.narrow, c, Vec3{});
     CHECK(g.x == Approx(3000.0).epsilon(1e-9));
