@@ -256,6 +256,8 @@ def check_errors(args):
         ("motion file ends before the run", short + ["-motion_file", motion["short_motion"]],
          "ends at t = 0.003 s, before time.end = 0.005 s"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
+        ("time.courant beyond the halo's reach", short + ["-time_courant", "0.3"],
+         "more than the 0.225 l0 the halo reaches with particles.skin 0.5"),
         ("a step that fails saves the step before it", failing + ["-time_dt", "0.02"],
          "the last good step (0, t = 0 s) is in "),
         ("restart from nothing", short + ["-restart", os.path.join(out, "no_such_run")], "no such file or folder"),

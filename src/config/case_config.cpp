@@ -137,6 +137,12 @@ void checkSpacingAndTime(const CaseConfig &c) {
     require(c.fluid_hi[d] - c.fluid_lo[d] >= c.spacing * (1 - 1e-9),
             std::string("the fluid is thinner than one particle spacing along ") + "xyz"[d]);
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
+  // the Courant limit lets a particle move courant l0 in a step; the halo holds 0.5 (skin - list skin) l0
+  const double reach = 0.5 * (c.skin - kNeighborListSkin);
+  require(c.courant <= reach * (1 + 1e-12),
+          "time.courant " + str(c.courant) + " lets a particle move " + str(c.courant) + " l0 in a step, more than the " +
+              str(reach) + " l0 the halo reaches with particles.skin " + str(c.skin) + ": lower time.courant to " +
+              str(reach) + " or raise particles.skin to " + str(2 * c.courant + kNeighborListSkin));
 }
 
 /// motion.file as given: relative to the case file's folder unless absolute.

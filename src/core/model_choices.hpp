@@ -11,6 +11,12 @@ namespace mps {
 /// corrective matrix with Koshizuka's P_j - min(P), repulsive like eq. (5) (CorrectedMinimum).
 enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 
+/// The neighbour lists' skin beyond the support radii, in l0: collisions move particles by
+/// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
+/// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient). A particle may
+/// move 0.5 (particles.skin - kNeighborListSkin) l0 in a step before the halo misses a neighbour.
+constexpr double kNeighborListSkin = 0.05;
+
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };
 

@@ -38,10 +38,6 @@
 
 namespace mps {
 
-/// The neighbour lists' skin beyond the support radii, in l0: collisions move particles by
-/// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
-/// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient).
-constexpr double kNeighborListSkin = 0.05;
 
 class TimeStepper {
 public:
