@@ -222,7 +222,7 @@ def check_errors(args):
     empty = write(os.path.join(out, "empty.yaml"), "")
     binary = write(os.path.join(out, "binary.yaml"), b"\x7fELF\x02\x01\x01" + bytes(range(256)) * 4, "wb")
     short = [args.case, "-output_dir", os.path.join(out, "run"), "-time_end", "0.005"]
-    failing = [args.case, "-output_dir", os.path.join(out, "failing"), "-time_end", "0.04", "-gravity", "300"]
+    failing = [args.case, "-output_dir", os.path.join(out, "failing"), "-time_end", "0.04", "-gravity", "3000"]
     valid = os.path.join(out, "valid")  # a finished run: its folder, its checkpoint
     prepared = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300)
     motion = {name: write(os.path.join(out, name + ".csv"), "time,surge\n" + rows) for name, rows in (
@@ -287,7 +287,7 @@ def check_errors(args):
             continue
         checks.append(one_line(name, result, expected))
     last_good = os.path.join(out, "failing", "checkpoints", "checkpoint_0000000.h5")
-    resumed = run(args, failing + ["-time_dt", "0.001", "-restart", last_good], timeout=300)
+    resumed = run(args, failing + ["-time_dt", "0.0005", "-restart", last_good], timeout=300)
     checks.append(("... and it continues with a smaller time.dt", resumed.returncode == 0 and
                    read_summary(os.path.join(out, "failing"))["simulated_time"] >= 0.04 - 1e-9, resumed.stderr[-300:]))
     rerun = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300, force=False)

@@ -284,6 +284,9 @@ private:
   }
 };
 
+/// A step that fails is taken again with half its dt up to this many times before the run stops.
+constexpr int kStepRetries = 3;
+
 /// summary.json's layout: 1 with "format_version" (before it the file carried none).
 constexpr int kSummaryFormat = 1;
 
@@ -461,11 +464,21 @@ void SimulationRun::run() {
   bool stopped = false;
   const double wall_interval = 60.0 * m_config.checkpoint_wall_minutes;
   m_last_checkpoint_wall = MPI_Wtime();
+  int retries = 0; // of the step being taken, each with half the dt of the try before
   while (!m_stepper.finished() && !stopped) {
     try {
       afterStep(m_stepper.advance());
+      retries = 0;
     } catch (const SimulationError &e) { // every rank throws together (the checks are reduced)
-      throw SimulationError(std::string(e.what()) + "; " + saveLastGoodStep());
+      if (retries == kStepRetries)
+        throw SimulationError(std::string(e.what()) + " (tried at its dt and at 1/2 to 1/" +
+                              std::to_string(1 << kStepRetries) + " of it); " + saveLastGoodStep());
+      ++retries;
+      const double dt = m_stepper.retryWithHalfStep();
+      if (m_comm.isRoot()) {
+        std::printf("mpslosh: warning: %s; taking the step again with dt = %g s\n", e.what(), dt);
+        std::fflush(stdout);
+      }
     }
     // one reduction a step for both: 1 = a stop signal, 2 = the wall-clock interval is due (rank clocks differ)
     const bool wall_due = wall_interval > 0 && MPI_Wtime() - m_last_checkpoint_wall >= wall_interval;

@@ -157,6 +157,18 @@ void TimeStepper::rememberStepStart() {
   m_last_good_state = checkpointState();
 }
 
+double TimeStepper::retryWithHalfStep() {
+  const CheckpointState &start = m_last_good_state;
+  m_particles = m_last_good_particles;
+  m_time = start.time;
+  m_step = start.step;
+  m_previous_dt = start.previous_dt;
+  m_dt = 0.5 * start.step_dt;
+  m_dt_origin_time = m_time; // the halved dt counts from here
+  m_dt_origin_step = m_step;
+  return m_dt;
+}
+
 void TimeStepper::chooseNextDt(double max_velocity) {
   double next = m_config.dt;
   if (m_config.courant > 0 && max_velocity > 0)

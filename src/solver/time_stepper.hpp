@@ -84,6 +84,9 @@ public:
   /// last step that completed): what a run that fails inside a step saves.
   const ParticleSet &lastGoodParticles() const { return m_last_good_particles; }
   const CheckpointState &lastGoodState() const { return m_last_good_state; }
+  /// After a step failed (SimulationError): back to the state at its start, to take it again
+  /// with half its dt (the Courant limit and the slow rise take dt back up). Returns the new dt.
+  double retryWithHalfStep();
   /// Continues from a checkpoint: takes its particles (read by readCheckpoint), time, step and,
   /// on the writer's rank count, its owner map; otherwise partitions anew and migrates.
   void restore(ParticleSet particles, const CheckpointState &state);
