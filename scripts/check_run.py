@@ -269,8 +269,8 @@ def check_errors(args):
          "random.h5 is not a readable mpslosh checkpoint"),
         ("restart from a checkpoint with 8 bytes overwritten", short + ["-restart", corrupted],
          "corrupted.h5: the particle data do not match the checkpoint's checksum"),
-        ("time step too large", [args.case, "-output_dir", os.path.join(out, "run"), "-time_dt", "0.05",
-                                 "-time_end", "1"], "reduce time.dt"),
+        ("time step too large even at 1/8", [args.case, "-output_dir", os.path.join(out, "run"), "-time_dt", "0.5",
+                                             "-time_end", "1"], "reduce time.dt"),
         ("output folder that cannot be created", [args.case, "-output_dir", os.path.join(not_a_folder, "run")],
          "cannot create output folder"),
         ("output folder that cannot be written", [args.case, "-output_dir", "/proc/self"],
@@ -286,6 +286,11 @@ def check_errors(args):
             checks.append((name, False, "hung (no exit within 300 s)"))
             continue
         checks.append(one_line(name, result, expected))
+    retried = run(args, [args.case, "-output_dir", os.path.join(out, "retried"), "-time_dt", "0.05", "-time_end", "0.2"],
+                  timeout=300)
+    checks.append(("a time step too large for the first steps is retried at half the dt and the run completes",
+                   retried.returncode == 0 and "taking the step again with dt = 0.025 s" in retried.stdout,
+                   f"exit {retried.returncode}, {[l for l in retried.stdout.splitlines() if 'warning' in l][:2]}"))
     last_good = os.path.join(out, "failing", "checkpoints", "checkpoint_0000000.h5")
     resumed = run(args, failing + ["-time_dt", "0.0005", "-restart", last_good], timeout=300)
     checks.append(("... and it continues with a smaller time.dt", resumed.returncode == 0 and
