@@ -28,6 +28,7 @@ Common: --exe, --case, --mpirun, --ranks, --time-end (T). Last line: "N passed, 
 import argparse
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -253,6 +254,7 @@ def check_kill(args):
     cmd = command(args, args.ranks, ["-output_dir", killed_dir, "-time_end", "100", "-output_checkpoint_every",
                                      str(every), "-output_checkpoint_keep", "3"])
     print("+ " + " ".join(cmd), flush=True)
+    shutil.rmtree(killed_dir, ignore_errors=True)  # an earlier run's checkpoints would end the wait at once
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=ENV)
     folder = os.path.join(killed_dir, "checkpoints")
     started = time.time()
