@@ -26,6 +26,18 @@ void ParticleSet::resizeGhosts(std::size_t count) {
   resizePerStepFields();
 }
 
+void ParticleSet::copyOwnedFrom(const ParticleSet &other) {
+  m_owned = other.m_owned;
+  const auto owned = static_cast<std::ptrdiff_t>(m_owned);
+  const auto copy = [owned](auto &to, const auto &from) { to.assign(from.begin(), from.begin() + owned); };
+  copy(m_position, other.m_position);
+  copy(m_velocity, other.m_velocity);
+  copy(m_pressure, other.m_pressure);
+  copy(m_kind, other.m_kind);
+  copy(m_global_id, other.m_global_id);
+  resizePerStepFields();
+}
+
 void ParticleSet::reorderOwned(const std::vector<std::int32_t> &order) {
   if (ghostCount() != 0 || order.size() != m_owned) throw std::logic_error("ParticleSet::reorderOwned: one place per owned particle, no ghosts");
   forEachPersistentField([&](auto &field) {

@@ -67,6 +67,9 @@ public:
     visit(m_kind);
     visit(m_global_id);
   }
+  /// Becomes a copy of `other`'s owned particles (persistent fields; no ghosts), reusing this
+  /// set's storage: the state a checkpoint needs.
+  void copyOwnedFrom(const ParticleSet &other);
   /// Puts owned particle order[k] at place k, for every persistent field (no ghosts present).
   void reorderOwned(const std::vector<std::int32_t> &order);
   /// After migration has resized the persistent fields: sets the owned count and sizes the

@@ -240,9 +240,13 @@ struct LoopState {
     return v;
   }
   void unpack(const std::vector<NamedValue> &saved, const std::string &path) {
-    const auto get = [&](const std::string &name) {
+    const auto find = [&](const std::string &name) -> const NamedValue * {
       for (const NamedValue &v : saved)
-        if (v.name == name) return v.value;
+        if (v.name == name) return &v;
+      return nullptr;
+    };
+    const auto get = [&](const std::string &name) {
+      if (const NamedValue *v = find(name)) return v->value;
       throw ConfigError("-restart: " + path + " has no run total '" + name + "' (/run/totals)");
     };
     stats.steps = static_cast<long>(get("steps"));
@@ -264,9 +268,8 @@ struct LoopState {
     for (std::size_t s = 0; s < kStageCount; ++s) stage_seconds.push_back(get(stageKey(s)));
     // the energy totals came later: a checkpoint without them restarts the budget at 0
     const auto getOrZero = [&](const std::string &name) {
-      for (const NamedValue &v : saved)
-        if (v.name == name) return v.value;
-      return 0.0;
+      const NamedValue *v = find(name);
+      return v ? v->value : 0.0;
     };
     energy_initial = getOrZero("energy_initial");
     energy.kinetic = getOrZero("energy_kinetic");

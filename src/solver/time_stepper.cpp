@@ -151,15 +151,15 @@ StepFigures TimeStepper::advance() {
 }
 
 void TimeStepper::rememberStepStart() {
-  // the state a checkpoint at the end of the last step would have written; copied into the
-  // storage of the last copy (no allocation once the counts settle)
-  m_last_good_particles = m_particles;
+  // the state a checkpoint at the end of the last step would have written (owned particles;
+  // the ghosts are rebuilt each step), copied into the storage of the last copy
+  m_last_good_particles.copyOwnedFrom(m_particles);
   m_last_good_state = checkpointState();
 }
 
 double TimeStepper::retryWithHalfStep() {
   const CheckpointState &start = m_last_good_state;
-  m_particles = m_last_good_particles;
+  m_particles.copyOwnedFrom(m_last_good_particles);
   m_time = start.time;
   m_step = start.step;
   m_previous_dt = start.previous_dt;

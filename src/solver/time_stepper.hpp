@@ -175,7 +175,7 @@ private:
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
-  ParticleSet m_last_good_particles; ///< a copy at the step's start (the storage is reused)
+  ParticleSet m_last_good_particles; ///< the owned particles at the step's start (storage reused)
   CheckpointState m_last_good_state;
   bool m_energy_budget = false;         ///< output.energy_budget
   std::vector<Vec3> m_clamp_velocity_change, m_clamp_position_change; ///< owned: enforceWalls (energy budget)
