@@ -120,6 +120,7 @@ void writeContents(Hdf5File &file, const ParticleRows &rows, const CheckpointSta
   real("dt_origin_time", state.dt_origin_time);
   integer("dt_origin_step", state.dt_origin_step);
   real("previous_dt", state.previous_dt);
+  integer("dt_hold_until_step", state.dt_hold_until_step);
   for (const NamedValue &total : state.totals) file.writeSmall("/run/totals/" + total.name, {total.value});
 }
 
@@ -162,6 +163,7 @@ CheckpointState readState(const Hdf5File &file) {
   state.dt_origin_time = real("dt_origin_time");
   state.dt_origin_step = static_cast<long>(integer("dt_origin_step"));
   state.previous_dt = real("previous_dt");
+  if (file.exists("/run/dt_hold_until_step")) state.dt_hold_until_step = static_cast<long>(integer("dt_hold_until_step"));
   for (const std::string &name : file.members("/run/totals"))
     state.totals.push_back({name, file.readSmallReal("/run/totals/" + name).at(0)});
   return state;

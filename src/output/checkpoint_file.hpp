@@ -10,7 +10,8 @@
 //   /decomposition/cell_owner   the cells' owner map (reused when the rank count is the same)
 //   /run/format_version         kCheckpointFormat; a file without it or with another is refused
 //   /run/{time, step, partitions, last_partition_step, spacing, dt, step_dt, dt_origin_time,
-//         dt_origin_step, previous_dt}   one named scalar each
+//         dt_origin_step, previous_dt, dt_hold_until_step}   one named scalar each
+//                               (dt_hold_until_step: 0 when a file of before it lacks it)
 //   /run/totals/<name>          the run loop's running totals, one named scalar each
 //
 // Read back on the same number of ranks, every rank gets exactly the particles it had, in the
@@ -53,6 +54,7 @@ struct CheckpointState {
   double dt_origin_time = 0.0;    ///< where step_dt took its value (time = origin + steps dt)
   long dt_origin_step = 0;
   double previous_dt = 0.0;       ///< the dt of the step that ended here (the source of eq. 8 needs it)
+  long dt_hold_until_step = 0;    ///< step_dt may not rise before this step (a retried step's dt)
   bool same_layout = false;     ///< read on the writer's number of ranks, with its owner map
 };
 

@@ -5,6 +5,8 @@
 namespace mps {
 
 void RunStatistics::add(const StepFigures &step, double courant) {
+  if (steps == 0) first_mean_density_ratio = step.mean_density_ratio;
+  last_mean_density_ratio = step.mean_density_ratio;
   ++steps;
   ksp_iterations_sum += step.ksp_iterations;
   ksp_iterations_max = std::max(ksp_iterations_max, step.ksp_iterations);
@@ -13,6 +15,7 @@ void RunStatistics::add(const StepFigures &step, double courant) {
   min_density_ratio = std::min(min_density_ratio, step.min_density_ratio);
   max_density_ratio = std::max(max_density_ratio, step.max_density_ratio);
   wall_clamps += static_cast<std::int64_t>(step.wall_clamps);
+  collisions += static_cast<std::int64_t>(step.collisions);
   min_dt = std::min(min_dt, step.dt);
 }
 

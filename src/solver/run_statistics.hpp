@@ -14,6 +14,8 @@ struct StepFigures {
   double max_displacement = 0.0;  ///< m, fluid, this step
   double min_density_ratio = 0.0; ///< n*/n0 over fluid particles not on the free surface
   double max_density_ratio = 0.0; ///< n*/n0 over fluid particles
+  double mean_density_ratio = 0.0; ///< n*/n0 averaged over fluid particles not on the free surface
+  double collisions = 0.0;        ///< pairs the collision model acted on this step
   double bad_particle = -1.0;     ///< global id of a particle with a non-finite value, -1 if none
   double wall_clamps = 0.0;       ///< fluid particles put back inside the tank this step
   int ksp_iterations = 0;
@@ -33,6 +35,9 @@ struct RunStatistics {
   double min_density_ratio = std::numeric_limits<double>::max();
   double max_density_ratio = 0.0;
   std::int64_t wall_clamps = 0;
+  std::int64_t collisions = 0;
+  double first_mean_density_ratio = 0.0; ///< of the first step: the fluid volume's drift is last / first
+  double last_mean_density_ratio = 0.0;
   double min_dt = std::numeric_limits<double>::max();
 
   void add(const StepFigures &step, double courant);

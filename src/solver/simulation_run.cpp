@@ -149,6 +149,7 @@ struct RunTotals {
   bool completed = false;      ///< reached time.end (false: stopped by a signal)
   EnergyBudget energy;         ///< output.energy_budget: the run's terms, the energy at its end
   double energy_initial = 0.0; ///< J, E at the first step's start
+  long step_retries = 0;       ///< steps taken again with half their dt
 };
 
 /// energy.csv's columns after time: the energy, its change since the start, the terms summed
@@ -212,6 +213,7 @@ struct LoopState {
   std::vector<double> stage_seconds; ///< of the run before a restart
   EnergyBudget energy;               ///< output.energy_budget: the terms since t = 0
   double energy_initial = 0.0;       ///< J, E at the first step's start
+  long step_retries = 0;             ///< steps taken again with half their dt
 
   /// The totals and the stage timers' seconds (as "stage_seconds_<Stage>"), by name.
   std::vector<NamedValue> pack(const std::vector<double> &timer_seconds) const {
@@ -229,7 +231,11 @@ struct LoopState {
                                  {"next_probe", next_probe},
                                  {"next_output", next_output},
                                  {"next_checkpoint", next_checkpoint},
-                                 {"min_dt", stats.min_dt}};
+                                 {"min_dt", stats.min_dt},
+                                 {"step_retries", static_cast<double>(step_retries)},
+                                 {"collisions", static_cast<double>(stats.collisions)},
+                                 {"first_mean_density_ratio", stats.first_mean_density_ratio},
+                                 {"last_mean_density_ratio", stats.last_mean_density_ratio}};
     for (std::size_t s = 0; s < kStageCount; ++s)
       v.push_back({stageKey(s), s < timer_seconds.size() ? timer_seconds[s] : 0.0});
     v.push_back({"energy_initial", energy_initial});
@@ -271,6 +277,11 @@ struct LoopState {
       const NamedValue *v = find(name);
       return v ? v->value : 0.0;
     };
+    // came later too: 0 from a checkpoint without them
+    step_retries = static_cast<long>(getOrZero("step_retries"));
+    stats.collisions = static_cast<std::int64_t>(getOrZero("collisions"));
+    stats.first_mean_density_ratio = getOrZero("first_mean_density_ratio");
+    stats.last_mean_density_ratio = getOrZero("last_mean_density_ratio");
     energy_initial = getOrZero("energy_initial");
     energy.kinetic = getOrZero("energy_kinetic");
     energy.potential = getOrZero("energy_potential");
@@ -320,14 +331,18 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
       << "  \"ksp_iterations_max\": " << stats.ksp_iterations_max << ",\n"
       << "  \"particles_lost\": " << lost << ",\n"
       << "  \"wall_clamps\": " << stats.wall_clamps << ",\n"
+      << "  \"collisions\": " << stats.collisions << ",\n"
       << "  \"max_velocity\": " << stats.max_velocity << ",\n"
       << "  \"max_courant\": " << stats.max_courant << ",\n"
       << "  \"min_number_density_ratio\": " << stats.min_density_ratio << ",\n"
       << "  \"max_number_density_ratio\": " << stats.max_density_ratio << ",\n"
+      << "  \"mean_number_density_ratio_first_step\": " << stats.first_mean_density_ratio << ",\n"
+      << "  \"mean_number_density_ratio_last_step\": " << stats.last_mean_density_ratio << ",\n"
       << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
       << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
       << "  \"repartitions\": " << stepper.repartitions() << ",\n"
-      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n";
+      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n"
+      << "  \"step_retries\": " << totals.step_retries << ",\n";
   if (config.energy_budget) {
     const std::vector<SeriesColumn> names = energyColumns();
     const std::vector<double> row = energyRow(totals.energy, totals.energy_initial);
@@ -477,6 +492,7 @@ void SimulationRun::run() {
         throw SimulationError(std::string(e.what()) + " (tried at its dt and at 1/2 to 1/" +
                               std::to_string(1 << kStepRetries) + " of it); " + saveLastGoodStep());
       ++retries;
+      ++m_loop.step_retries;
       const double dt = m_stepper.retryWithHalfStep();
       if (m_comm.isRoot()) {
         std::printf("mpslosh: warning: %s; taking the step again with dt = %g s\n", e.what(), dt);
@@ -501,6 +517,7 @@ void SimulationRun::run() {
   m_totals.imbalance_mean = m_loop.stats.steps > 0 ? m_loop.imbalance_sum / run_steps : 1.0;
   m_totals.energy = m_loop.energy;
   m_totals.energy_initial = m_loop.energy_initial;
+  m_totals.step_retries = m_loop.step_retries;
   writeSummary(m_config, m_comm, m_stepper, m_loop.stats, m_totals);
   if (m_comm.isRoot()) {
     std::printf("mpslosh: %s after %s; output in %s (probes.csv, summary.json%s, checkpoints/)\n",

@@ -101,6 +101,7 @@ StepFigures TimeStepper::advance() {
     refreshGhostPrediction();
   }
   double collision_shift = 0.0;
+  m_collisions = 0;
   {
     ScopedStage stage(m_timers, Stage::Predict);
     collision_shift = resolveCollisions();
@@ -166,6 +167,7 @@ double TimeStepper::retryWithHalfStep() {
   m_dt = 0.5 * start.step_dt;
   m_dt_origin_time = m_time; // the halved dt counts from here
   m_dt_origin_step = m_step;
+  m_dt_hold_until_step = m_step + kRetryHoldSteps;
   return m_dt;
 }
 
@@ -183,6 +185,7 @@ void TimeStepper::chooseNextDt(double max_velocity) {
                           std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
                           "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
   next = std::min(next, 1.25 * m_dt); // a slow rise: the speed that allowed it may come back
+  if (m_step < m_dt_hold_until_step) next = std::min(next, m_dt); // a retry's dt holds
   const double left = m_config.time_end - m_time;
   // land on time.end; a step that ends there up to rounding keeps its dt (no new origin)
   if (left > 0 && left < next * (1 - 1e-9)) next = left;
@@ -236,6 +239,7 @@ CheckpointState TimeStepper::checkpointState() const {
   state.step_dt = m_dt;
   state.dt_origin_time = m_dt_origin_time;
   state.dt_origin_step = m_dt_origin_step;
+  state.dt_hold_until_step = m_dt_hold_until_step;
   state.previous_dt = m_previous_dt;
   return state;
 }
@@ -247,6 +251,7 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_dt = state.step_dt;
   m_dt_origin_time = state.dt_origin_time;
   m_dt_origin_step = state.dt_origin_step;
+  m_dt_hold_until_step = state.dt_hold_until_step;
   m_previous_dt = state.previous_dt;
   if (m_dt > m_config.dt) { // a restart with a smaller time.dt: it holds from here on
     m_dt = m_config.dt;
@@ -352,7 +357,8 @@ double TimeStepper::resolveCollisions() {
     if (m_particles.isFluid(i))
       collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow, i, m_collision,
                                                 m_collision_change[i]);
-  if (m_comm.sum(static_cast<std::int64_t>(collisions)) == 0) return 0.0;
+  m_collisions = m_comm.sum(static_cast<std::int64_t>(collisions));
+  if (m_collisions == 0) return 0.0;
   double shift = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     u[i] += m_collision_change[i];
@@ -607,6 +613,7 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   const double n0 = m_operators.reference().n0_gradient;
   // maxima over ranks: [max |u|, max displacement, -min ratio, max ratio, bad id]
   std::vector<double> local{0.0, 0.0, -1e300, 0.0, -1.0};
+  std::vector<double> interior{0.0, 0.0}; // sums over ranks: n*/n0 and count, fluid not on the surface
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.isFluid(i)) continue;
     const double speed = norm(u[i]);
@@ -618,7 +625,11 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
     local[0] = std::max(local[0], speed);
     local[1] = std::max(local[1], moved);
     const double ratio = n[i] / n0;
-    if (!m_particles.surface()[i]) local[2] = std::max(local[2], -ratio);
+    if (!m_particles.surface()[i]) {
+      local[2] = std::max(local[2], -ratio);
+      interior[0] += ratio;
+      interior[1] += 1.0;
+    }
     local[3] = std::max(local[3], ratio);
   }
   const std::vector<double> global = m_comm.max(local);
@@ -628,6 +639,9 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   f.min_density_ratio = -global[2];
   f.max_density_ratio = global[3];
   f.bad_particle = global[4];
+  const std::vector<double> interior_sum = m_comm.sum(interior);
+  f.mean_density_ratio = interior_sum[1] > 0 ? interior_sum[0] / interior_sum[1] : 0.0;
+  f.collisions = static_cast<double>(m_collisions);
   f.wall_clamps = m_comm.sum(wall_clamps);
   if (m_energy_budget) f.energy = reduceEnergy();
   return f;

@@ -85,7 +85,9 @@ public:
   const ParticleSet &lastGoodParticles() const { return m_last_good_particles; }
   const CheckpointState &lastGoodState() const { return m_last_good_state; }
   /// After a step failed (SimulationError): back to the state at its start, to take it again
-  /// with half its dt (the Courant limit and the slow rise take dt back up). Returns the new dt.
+  /// with half its dt, which then holds for kRetryHoldSteps steps before the slow rise takes it
+  /// back up (a time.dt that is too large would otherwise fail again within a few steps).
+  /// Returns the new dt.
   double retryWithHalfStep();
   /// Continues from a checkpoint: takes its particles (read by readCheckpoint), time, step and,
   /// on the writer's rank count, its owner map; otherwise partitions anew and migrates.
@@ -127,12 +129,14 @@ private:
   double particleMass() const; ///< rho l0^3
   EnergyBudget reduceEnergy() const; ///< the step's terms and the energy at its end, over all ranks
   StepFigures reduceFigures(double wall_clamps) const;
-  /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
-  /// 25 % a step, the last step cut to end on time.end).
   void rememberStepStart();
   /// A fluid speed above this times sqrt(g L) (L the largest tank side) stops the run: no
   /// sloshing flow comes near it (a free fall the tank's height reaches sqrt(2 g H)), a blow-up does.
   static constexpr double kBlowUpSpeedFactor = 20.0;
+  /// Steps a retried step's dt holds before it may rise again.
+  static constexpr long kRetryHoldSteps = 20;
+  /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
+  /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
   void chooseNextDt(double max_velocity);
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
@@ -172,6 +176,8 @@ private:
   double m_previous_dt = 0.0; ///< the dt of the last step taken (the step that left u^n)
   double m_dt_origin_time = 0.0;
   long m_dt_origin_step = 0;
+  long m_dt_hold_until_step = 0; ///< m_dt may not rise before this step (after a retry)
+  std::int64_t m_collisions = 0; ///< pairs the collision model acted on this step, all ranks
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
   int m_restores = 0;
