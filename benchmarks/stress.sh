@@ -8,6 +8,7 @@
 # and 4). Variants of each case: its own dt (time.dt and time.courant as the case has them), a
 # fixed dt of 2x and 4x the case's (time.courant 0), and time.courant 0.5 with dt up to 4x.
 # Runs PARALLEL at a time; run times are upper bounds when they share the machine (not a timing).
+# CASES (environment) picks cases by name, for example CASES="caseA_resonance caseD"; all by default.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 scale="${1:-1}"; ranks="${2:-1}"; binary="${3:-$root/build/mpslosh}"; out="${4:-$root/runs/stress}"; parallel="${5:-2}"
@@ -25,6 +26,7 @@ cases=(
 jobs_file="$out/jobs.txt"; : > "$jobs_file"
 for spec in "${cases[@]}"; do
   IFS='|' read -r name file opts dt <<< "$spec"
+  [[ -n "${CASES:-}" && " $CASES " != *" $name "* ]] && continue
   d2=$(/usr/bin/python3 -c "print(2 * $dt)"); d4=$(/usr/bin/python3 -c "print(4 * $dt)")
   for v in $variants; do
     case "$v" in

@@ -25,6 +25,13 @@
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
       "mpslosh: error: ..." naming the cause.
+  check_run.py stress --exe build/mpslosh --case cases/multidof_A_coarse.yaml --out DIR
+      the stress subset of docs/stability.md that does not depend on machine speed: Case A at
+      the tank's first natural frequency at twice the case's dt for 1 s (completes, no particle
+      lost, number density ratio within [0.75, 1.25]); the same at four times the case's dt for
+      0.3 s (steps fail, are taken again at half their dt and the run completes, no particle
+      lost); and a forced blow-up (mps.gradient corrected in still water at l0 = 0.05 m, unstable
+      today) that the speed guard stops: exit 1, one line naming the cause and the last good step.
 Exit status 0 when every check holds; the last line says "N passed, M failed".
 """
 import argparse
@@ -382,9 +389,38 @@ def check_peak(args):
     return checks
 
 
+def check_stress(args):
+    resonant = [args.case, "-motion_omega", "5.389", "-time_courant", "0"]
+    checks = []
+    for name, dt, end in (("resonant", "0.004", "1.0"), ("resonant_dt4x", "0.008", "0.3")):
+        folder = os.path.join(args.out, name)
+        r = run(args, resonant + ["-time_dt", dt, "-time_end", end, "-output_dir", folder], timeout=600)
+        s = read_summary(folder) if r.returncode == 0 else None
+        detail = (f"exit {r.returncode}" + (f", lost {s['particles_lost']}, n/n0 {s['min_number_density_ratio']:.3f}"
+                  f"-{s['max_number_density_ratio']:.3f}, retries {s['step_retries']}, max speed {s['max_velocity']:.2f} m/s"
+                  if s else f": {r.stderr[-300:]}"))
+        ok = s is not None and s["completed"] and s["particles_lost"] == 0
+        if name == "resonant":
+            ok = ok and 0.75 <= s["min_number_density_ratio"] and s["max_number_density_ratio"] <= 1.25
+            checks.append(("Case A at resonance, twice its dt, 1 s: completes, none lost, n/n0 bounded", ok, detail))
+        else:
+            ok = ok and s["step_retries"] > 0 and "taking the step again" in r.stdout
+            checks.append(("Case A at resonance, four times its dt: failing steps are retried and it completes", ok, detail))
+    still = os.path.join(os.path.dirname(args.case), "hydrostatic_coarse.yaml")
+    blow_up = os.path.join(args.out, "blow_up")
+    r = run(args, [still, "-mps_gradient", "corrected", "-particles_spacing", "0.05", "-time_end", "3",
+                   "-output_dir", blow_up], timeout=600)
+    check = one_line("a forced blow-up is stopped by the speed guard", r, "the flow has become unstable")
+    saved = [l for l in r.stderr.splitlines() if "the last good step" in l and ".h5" in l]
+    path = saved[0].split(" is in ")[1].split(":")[0] if saved else ""
+    checks.append((check[0] + ", naming the last good step's checkpoint", check[1] and os.path.exists(path),
+                   check[2] + f", checkpoint {path!r}"))
+    return checks
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak", "energy"])
+    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak", "energy", "stress"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -401,7 +437,7 @@ def main():
     args = parser.parse_args()
     args.extra = args.run_options.split()
     modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "errors": check_errors, "reference": check_reference, "peak": check_peak,
-             "energy": check_energy}
+             "energy": check_energy, "stress": check_stress}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

@@ -33,6 +33,14 @@ add_test(NAME regression-np2-bad-input
                  --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/errors)
 set_tests_properties(regression-np2-bad-input PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
 
+# The stress subset (issue 13, docs/stability.md) that does not depend on machine speed: a
+# resonant run at twice its dt, one at four times its dt that needs retries, a forced blow-up.
+add_test(NAME regression-np2-stress
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} stress --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/multidof_A_coarse.yaml --out ${RUN_DIR}/stress)
+set_tests_properties(regression-np2-stress PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+
 add_test(NAME regression-np2-sway-vs-np1-reference
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} reference --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
