@@ -20,7 +20,7 @@
   check_run.py energy --exe build/mpslosh --case cases/free_decay_coarse.yaml --out DIR
       runs the case with output.energy_budget to 0.2 s (the tank moving) and checks that the
       budget closes (energy.csv's unbooked_J, E's change less the terms, within 1e-9 of E at
-      every step), that summary.json holds the last row, and that a run stopped at 0.1 s and
+      every step, also with mps.shifting), that summary.json holds the last row, and that a run stopped at 0.1 s and
       restarted to 0.2 s ends with the same budget as the uninterrupted run (within 1e-9 of E).
   check_run.py errors --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs bad inputs and checks each exits with status 1 and prints one line
@@ -140,9 +140,19 @@ def check_energy(args):
                                                              "pressure_clamp_J", "unbooked_J")]
     print(f"energy: E = {e['total_J'][-1]:.6f} J at 0.2 s, change {e['change_J'][-1]:+.6f} J; terms: " +
           ", ".join(f"{n} {e[n][-1]:+.6f}" for n in terms) + f"; worst unbooked {worst:.2e} J")
-    checks.append(("the budget has the five terms", sorted(terms) == sorted(
-        ["body_force_J", "viscosity_J", "collisions_J", "pressure_J", "wall_clamps_J"]), str(terms)))
+    checks.append(("the budget has the six terms", sorted(terms) == sorted(
+        ["body_force_J", "viscosity_J", "collisions_J", "pressure_J", "shifting_J", "wall_clamps_J"]), str(terms)))
     checks.append(("the terms add up to E's change at every step", worst <= 1e-9 * scale, f"{worst:.2e} J"))
+    shifted = os.path.join(args.out, "shifted")
+    result = run(args, [args.case, "-output_dir", shifted, "-time_end", "0.1", "-mps_shifting", "6"] + budget, timeout=600)
+    if result.returncode == 0:
+        s = read_energy(shifted)
+        worst_shifted = max(abs(v) for v in s["unbooked_J"])
+        checks.append(("with mps.shifting the terms add up too, and the shift is booked",
+                       worst_shifted <= 1e-9 * scale and any(abs(v) > 1e-12 for v in s["shifting_J"]),
+                       f"unbooked {worst_shifted:.2e} J, shifting {s['shifting_J'][-1]:+.3e} J"))
+    else:
+        checks.append(("with mps.shifting the run exits 0", False, result.stderr[-300:]))
     checks.append(("the tank's surge did work on the water", e["body_force_J"][-1] > 1e-6,
                    f"{e['body_force_J'][-1]:.3e} J"))
     summary = read_summary(whole).get("energy_budget", {})

@@ -14,7 +14,7 @@ import os
 from mpslosh_py import plots
 from mpslosh_py.readers import probe_table
 
-TERMS = ["body_force_J", "viscosity_J", "collisions_J", "pressure_J", "wall_clamps_J", "pressure_clamp_J",
+TERMS = ["body_force_J", "viscosity_J", "collisions_J", "pressure_J", "shifting_J", "wall_clamps_J", "pressure_clamp_J",
          "unbooked_J"]
 
 
@@ -22,7 +22,7 @@ def booked_after(e, after):
     """Each term's change between the sample nearest `after` and the last (J)."""
     import numpy as np
     k = int(np.argmin(np.abs(e["time"] - after)))
-    return {name: float(e[name][-1] - e[name][k]) for name in ["change_J"] + TERMS}, float(e["time"][k])
+    return {name: float(e[name][-1] - e[name][k]) for name in ["change_J"] + TERMS if name in e}, float(e["time"][k])
 
 
 def main():
@@ -40,7 +40,7 @@ def main():
         terms, since = booked_after(e, args.after)
         print(f"{label}: from t = {since:.3f} s to {e['time'][-1]:.3f} s: E changed {terms['change_J']:+.5f} J "
               f"(kinetic at the end {e['kinetic_J'][-1]:.5f} J); " +
-              ", ".join(f"{n[:-2]} {terms[n]:+.5f}" for n in TERMS))
+              ", ".join(f"{n[:-2]} {terms[n]:+.5f}" for n in TERMS if n in terms))
     png = args.png or os.path.join(args.runs[0], "energy.png")
     plots.energy_budget(series, "energy budget: " + ", ".join(labels), png)
     print(f"wrote {png}")

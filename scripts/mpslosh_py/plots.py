@@ -88,8 +88,8 @@ def energy_budget(runs, title, png):
     plt = pyplot()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(10, 7), dpi=110, sharex=True)
     styles = ["-", "--", ":", "-."]
-    terms = ["body_force_J", "pressure_J", "collisions_J", "wall_clamps_J", "viscosity_J", "pressure_clamp_J"]
-    colors = dict(zip(terms, ["tab:green", "tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink"]))
+    terms = ["body_force_J", "pressure_J", "collisions_J", "shifting_J", "wall_clamps_J", "viscosity_J", "pressure_clamp_J"]
+    colors = dict(zip(terms, ["tab:green", "tab:red", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:gray"]))
     for k, (label, e) in enumerate(runs):
         ls = styles[k % len(styles)]
         t = e["time"]

@@ -68,6 +68,7 @@ struct MpsParameters {
   double collision_distance = 0.0; ///< l0; collision model (Lee et al. 2011); 0 = off
   double collision_restitution = 0.0;
   bool clamp_negative_pressure = false; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)
+  double shifting = 0.0; ///< A of particle shifting (mps/particle_shifting.hpp); 0 = off
 };
 
 

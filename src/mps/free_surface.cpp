@@ -1,45 +1,28 @@
 #include "mps/free_surface.hpp"
 
+#include "mps/mirror_planes.hpp"
 #include "mps/mps_operators.hpp"
 
 namespace mps {
 
 namespace {
 
-/// The mirror image of a point in the tank walls it lies beyond (or is closer than `reach` to).
-struct MirrorPlanes {
-  int axis[3] = {0, 0, 0};
-  double plane[3] = {0, 0, 0};
-  int count = 0;
-
-  MirrorPlanes(const Vec3 &p, const Vec3 &tank_size, double reach) {
-    for (int d = 0; d < 3; ++d) {
-      if (p[d] < reach) axis[count] = d, plane[count++] = 0.0;
-      else if (p[d] > tank_size[d] - reach) axis[count] = d, plane[count++] = tank_size[d];
-    }
-  }
-  /// The image of p in the planes selected by the bits of `subset`.
-  Vec3 image(Vec3 p, int subset) const {
-    for (int m = 0; m < count; ++m)
-      if (subset & (1 << m)) p[axis[m]] = 2.0 * plane[m] - p[axis[m]];
-    return p;
-  }
-};
-
 Vec3 mirroredAsymmetry(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
                        const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
   const MirrorPlanes mirror(x[i], tank_size, operators.gradientWeight().re);
   Vec3 f;
-  for (std::int64_t k = narrow.begin(i) - 1; k < narrow.end(i); ++k) {
-    const std::size_t j = k < narrow.begin(i) ? i : narrow.index[k]; // i's own images stand in for walls too
-    if (kind[j] != ParticleKind::Fluid) continue;
-    for (int subset = j == i ? 1 : 0; subset < (1 << mirror.count); ++subset)
-      f += operators.asymmetryTerm(x[i], mirror.image(x[j], subset));
-  }
+  mirror.forEachFluidImage(x, kind, narrow, i, [&](const Vec3 &xj) { f += operators.asymmetryTerm(x[i], xj); });
   return (MpsOperators::kDimension / operators.reference().n0_gradient) * f;
 }
 
 } // namespace
+
+Vec3 surfaceNormal(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                   const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
+  const Vec3 f = mirroredAsymmetry(operators, x, kind, narrow, i, tank_size);
+  const double size = norm(f);
+  return size > 0 ? (1.0 / size) * f : Vec3{};
+}
 
 SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
                            const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,

@@ -42,6 +42,12 @@ SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCrite
                            const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
                            const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
 
+/// The outward unit normal of the free surface at fluid particle i: F of eq. (10) summed as
+/// classifyFluid sums it (fluid neighbours and their mirror images in the walls), normalised;
+/// 0 where F vanishes.
+Vec3 surfaceNormal(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
+                   const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
+
 /// Free-surface state of a wall particle i, given the states of the fluid particles: a wall
 /// particle mirrors the fluid particle nearest to its mirror image inside the tank and shares
 /// its state; with no fluid particle within l0 of that image it is "dry" and carries P = 0.

@@ -8,6 +8,7 @@ const char *energyTermName(EnergyTerm term) {
   case EnergyTerm::Viscosity: return "viscosity";
   case EnergyTerm::Collisions: return "collisions";
   case EnergyTerm::Pressure: return "pressure";
+  case EnergyTerm::Shifting: return "shifting";
   case EnergyTerm::WallClamps: return "wall_clamps";
   case EnergyTerm::Count: break;
   }

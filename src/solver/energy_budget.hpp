@@ -25,7 +25,7 @@
 
 namespace mps {
 
-enum class EnergyTerm { BodyForce, Viscosity, Collisions, Pressure, WallClamps, Count };
+enum class EnergyTerm { BodyForce, Viscosity, Collisions, Pressure, Shifting, WallClamps, Count };
 constexpr std::size_t kEnergyTermCount = static_cast<std::size_t>(EnergyTerm::Count);
 
 /// The term's name in energy.csv and summary.json ("body_force", ...).

@@ -25,6 +25,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
                   config.mps.gradient_form),
       m_surface{config.mps.surface_low, config.mps.surface_high, config.mps.surface_asymmetry},
       m_collision{config.mps.collision_distance * config.spacing, config.mps.collision_restitution},
+      m_shifting{config.mps.shifting, kMaxShift * config.spacing},
       m_decomposition(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm),
@@ -129,6 +130,7 @@ StepFigures TimeStepper::advance() {
   {
     ScopedStage stage(m_timers, Stage::Correct);
     correct();
+    shiftParticles();
     clamps = enforceWalls();
   }
   ++m_step;
@@ -503,6 +505,39 @@ void TimeStepper::correct() {
   }
 }
 
+void TimeStepper::shiftParticles() {
+  const std::size_t owned = m_particles.ownedCount();
+  if (m_energy_budget) {
+    m_shift_velocity_change.assign(owned, Vec3{});
+    m_shift_position_change.assign(owned, Vec3{});
+  }
+  if (m_shifting.coefficient <= 0) return;
+  auto &x = m_particles.position();
+  auto &u = m_particles.velocity();
+  m_halo.gather(x); // the ghosts at their corrected positions and velocities
+  m_halo.gather(u);
+  const auto &kind = m_particles.kind();
+  std::vector<Vec3> &shift = m_shift;
+  shift.assign(owned, Vec3{});
+  std::vector<Vec3> velocity_change(owned);
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (!m_particles.isFluid(i)) continue;
+    const bool surface = m_particles.surface()[i] != 0;
+    const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size) : Vec3{};
+    const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size);
+    shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);
+    velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow, i, shift[i]);
+  }
+  for (std::size_t i = 0; i < owned; ++i) { // after every gradient: they read the unshifted positions
+    x[i] += shift[i];
+    u[i] += velocity_change[i];
+  }
+  if (m_energy_budget) {
+    m_shift_position_change = shift;
+    m_shift_velocity_change = velocity_change;
+  }
+}
+
 double TimeStepper::enforceWalls() {
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
@@ -568,16 +603,19 @@ EnergyBudget TimeStepper::reduceEnergy() const {
     const Vec3 pressure_change = (-m_dt / m_config.density) * m_pressure_gradient[i];
     const Vec3 &collision_change = m_collision_change[i];
     const Vec3 &clamp_change = m_clamp_velocity_change[i];
+    const Vec3 &shift_change = m_shift_velocity_change[i];
+    const Vec3 &shift_move = m_shift_position_change[i];
     const Vec3 body_change = u[i] - m_start_velocity[i] - viscous_change - collision_change - pressure_change -
-                             clamp_change;
+                             shift_change - clamp_change;
     local[0] += 0.5 * norm2(u[i]);
     local[1] -= dot(g, x[i]);
     if (clamp_share) local[2] += dot(mean_velocity, pressure_change - m_unclamped_change[i]);
     term(EnergyTerm::BodyForce) +=
-        dot(mean_velocity, body_change) - dot(g, x[i] - m_start_position[i] - m_clamp_position_change[i]);
+        dot(mean_velocity, body_change) - dot(g, x[i] - m_start_position[i] - m_clamp_position_change[i] - shift_move);
     term(EnergyTerm::Viscosity) += dot(mean_velocity, viscous_change);
     term(EnergyTerm::Collisions) += dot(mean_velocity, collision_change);
     term(EnergyTerm::Pressure) += dot(mean_velocity, pressure_change);
+    term(EnergyTerm::Shifting) += dot(mean_velocity, shift_change) - dot(g, shift_move);
     term(EnergyTerm::WallClamps) += dot(mean_velocity, clamp_change) - dot(g, m_clamp_position_change[i]);
   }
   const std::vector<double> global = m_comm.sum(local);

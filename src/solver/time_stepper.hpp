@@ -11,7 +11,9 @@
 //   4. free surface  n* at r*, asymmetry F; P = 0 on surface particles    (eqs. 4, 9-11)
 //   5. pressure      PPE with the mixed source, one distributed solve       (eq. 8)
 //   6. correct       u^{n+1} = u* - dt/rho grad P, r^{n+1} = r* + dt (u^{n+1} - u*)   (eq. 5)
-//   7. walls         a fluid particle that crossed a tank wall is put back on it
+//   7. shift         with mps.shifting, r += dr from the concentration gradient, u carried along
+//                    (Lind et al. 2012; mps/particle_shifting.hpp)
+//   8. walls         a fluid particle that crossed a tank wall is put back on it
 //
 // Everything is solved in the tank frame; TankMotion supplies the inertial body force f.
 #include "config/case_config.hpp"
@@ -20,6 +22,7 @@
 #include "motion/tank_motion.hpp"
 #include "mps/free_surface.hpp"
 #include "mps/mps_operators.hpp"
+#include "mps/particle_shifting.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/field_writer.hpp"
@@ -123,6 +126,8 @@ private:
   /// tau of the density term of eq. (8): mps.density_time_scale, or time.dt when that is 0.
   double densityTimeScale() const;
   void correct();
+  /// Step 7: particle shifting of the fluid (mps.shifting > 0), on the step's neighbour list.
+  void shiftParticles();
   double enforceWalls();
   /// output.energy_budget: the correction's velocity change had the pressure not been clamped.
   void keepUnclampedCorrection();
@@ -135,6 +140,8 @@ private:
   static constexpr double kBlowUpSpeedFactor = 20.0;
   /// Steps a retried step's dt holds before it may rise again.
   static constexpr long kRetryHoldSteps = 20;
+  /// The largest particle shift of one step, in l0.
+  static constexpr double kMaxShift = 0.1;
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
   void chooseNextDt(double max_velocity);
@@ -148,6 +155,7 @@ private:
   MpsOperators m_operators;
   FreeSurfaceCriterion m_surface;
   CollisionModel m_collision;
+  ShiftingModel m_shifting;
   CellDecomposition m_decomposition;
   LoadBalancer m_balancer;
   HaloPlan m_halo;
@@ -185,6 +193,8 @@ private:
   CheckpointState m_last_good_state;
   bool m_energy_budget = false;         ///< output.energy_budget
   std::vector<Vec3> m_clamp_velocity_change, m_clamp_position_change; ///< owned: enforceWalls (energy budget)
+  std::vector<Vec3> m_shift_velocity_change, m_shift_position_change; ///< owned: shiftParticles (energy budget)
+  std::vector<Vec3> m_shift; ///< owned: this step's particle shifts
   std::vector<Vec3> m_unclamped_change; ///< owned: -dt grad P / rho before the clamp (energy budget)
   std::vector<double> m_unclamped_pressure; ///< owned and ghost, before the clamp (energy budget only)
   long m_list_rebuilds = 0; ///< steps whose collisions moved a particle more than half the list skin

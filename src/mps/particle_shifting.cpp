@@ -1,0 +1,48 @@
+#include "mps/particle_shifting.hpp"
+
+#include "mps/mirror_planes.hpp"
+#include "mps/mps_operators.hpp"
+
+#include <cmath>
+
+namespace mps {
+
+Vec3 concentrationGradient(const MpsOperators &operators, const std::vector<Vec3> &x,
+                           const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
+                           const Vec3 &tank_size) {
+  const KernelWeight &w = operators.gradientWeight();
+  const MirrorPlanes mirror(x[i], tank_size, w.re);
+  Vec3 sum;
+  mirror.forEachFluidImage(x, kind, narrow, i, [&](const Vec3 &xj) {
+    const Vec3 rij = xj - x[i];
+    const double r2 = norm2(rij);
+    if (r2 > 0 && r2 < w.re * w.re) sum += (w(std::sqrt(r2)) / r2) * rij;
+  });
+  return (MpsOperators::kDimension / operators.reference().n0_gradient) * sum;
+}
+
+Vec3 shiftDisplacement(const ShiftingModel &model, double spacing, const Vec3 &concentration_gradient, double speed,
+                       double dt, bool surface, const Vec3 &normal) {
+  Vec3 shift = (-model.coefficient * spacing * speed * dt) * concentration_gradient;
+  if (surface) shift -= dot(shift, normal) * normal;
+  const double size = norm(shift);
+  if (size > model.max_shift) shift *= model.max_shift / size;
+  return shift;
+}
+
+Vec3 shiftedVelocityChange(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<Vec3> &u,
+                           const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
+                           const Vec3 &shift) {
+  const KernelWeight &w = operators.gradientWeight();
+  Vec3 change;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    if (kind[j] != ParticleKind::Fluid) continue;
+    const Vec3 rij = x[j] - x[i];
+    const double r2 = norm2(rij);
+    if (r2 > 0) change += (dot(rij, shift) * w(std::sqrt(r2)) / r2) * (u[j] - u[i]);
+  }
+  return (MpsOperators::kDimension / operators.reference().n0_gradient) * change;
+}
+
+} // namespace mps
