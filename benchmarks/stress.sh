@@ -49,8 +49,8 @@ xargs -P "$parallel" -I{} bash -c 'run_one "$@"' _ {} < "$jobs_file"
 /usr/bin/python3 - "$out" "$jobs_file" <<'PY'
 import json, os, re, sys
 out, jobs = sys.argv[1], sys.argv[2]
-print("| run | options | status | reached (s) | steps | particles lost | max speed (m/s) | max Courant | n/n0 min, max | KSP mean (max) | wall clamps a step | reason |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| run | options | status | reached (s) | steps | retries | particles lost | max speed (m/s) | max Courant | n/n0 min, max | volume drift | KSP mean (max) | wall clamps a step | collisions a step | reason |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for line in open(jobs):
     name, _, opts = line.strip().split("|")
     d = os.path.join(out, name)
@@ -62,13 +62,18 @@ for line in open(jobs):
     s = json.load(open(os.path.join(d, "summary.json"))) if os.path.exists(os.path.join(d, "summary.json")) else None
     extra = " ".join(o for o in opts.split() if o not in ())
     if s:
+        steps_ = max(1, s["steps"])
+        first, last = s.get("mean_number_density_ratio_first_step"), s.get("mean_number_density_ratio_last_step")
+        drift = f"{100 * (last / first - 1):+.2f} %" if first else "-"  # summary.json of before 9c27d8d lacks it
         row = [name, "`" + extra + "`", "completed" if s.get("completed") and status == "0" else f"exit {status}",
-               f"{s['simulated_time']:.3f}", str(s["steps"]), str(s["particles_lost"]), f"{s['max_velocity']:.2f}",
-               f"{s['max_courant']:.2f}", f"{s['min_number_density_ratio']:.3f}, {s['max_number_density_ratio']:.3f}",
-               f"{s['ksp_iterations_mean']:.1f} ({s['ksp_iterations_max']})", f"{s['wall_clamps'] / max(1, s['steps']):.1f}",
+               f"{s['simulated_time']:.3f}", str(s["steps"]), str(s.get("step_retries", "-")), str(s["particles_lost"]),
+               f"{s['max_velocity']:.2f}", f"{s['max_courant']:.2f}",
+               f"{s['min_number_density_ratio']:.3f}, {s['max_number_density_ratio']:.3f}", drift,
+               f"{s['ksp_iterations_mean']:.1f} ({s['ksp_iterations_max']})", f"{s['wall_clamps'] / steps_:.1f}",
+               f"{s['collisions'] / steps_:.1f}" if "collisions" in s else "-",
                err[0][len('mpslosh: error: '):] if err else ""]
     else:
-        row = [name, "`" + extra + "`", f"exit {status}", reached, "-", "-", "-", "-", "-", "-", "-",
+        row = [name, "`" + extra + "`", f"exit {status}", reached, "-", "-", "-", "-", "-", "-", "-", "-", "-", "-",
                err[0][len('mpslosh: error: '):] if err else log.strip().splitlines()[-1][:200] if log.strip() else ""]
     print("| " + " | ".join(row) + " |")
 PY
