@@ -357,7 +357,7 @@ void addMps(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.mps.clamp_negative_pressure; }));
   keys.push_back(bound(number("mps.shifting", "-", 0.0, between(0, false, 20, false),
                               "particle shifting coefficient A (Lind et al. 2012): each step moves a fluid particle by "
-                              "-A l0 |u| dt grad C, along the surface only at the free surface, at most 0.1 l0, "
+                              "-A l0 |u| dt grad C, along the surface only at and next to the free surface, at most 0.1 l0, "
                               "and carries its velocity along to first order (0 = off)"),
                        [](auto &c) -> auto & { return c.mps.shifting; }));
 }

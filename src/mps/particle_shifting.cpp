@@ -21,6 +21,16 @@ Vec3 concentrationGradient(const MpsOperators &operators, const std::vector<Vec3
   return (MpsOperators::kDimension / operators.reference().n0_gradient) * sum;
 }
 
+bool nearFreeSurface(const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
+                     const NeighborRows &narrow, std::size_t i) {
+  if (surface[i]) return true;
+  for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
+    const std::size_t j = narrow.index[k];
+    if (kind[j] == ParticleKind::Fluid && surface[j]) return true;
+  }
+  return false;
+}
+
 Vec3 shiftDisplacement(const ShiftingModel &model, double spacing, const Vec3 &concentration_gradient, double speed,
                        double dt, bool surface, const Vec3 &normal) {
   Vec3 shift = (-model.coefficient * spacing * speed * dt) * concentration_gradient;

@@ -5,9 +5,11 @@
 //   dr_i = -A l0 |u_i| dt grad C_i,      grad C_i = D/n0 sum_j (r_j - r_i) W(r_ij) / |r_ij|^2,
 // summed over the fluid neighbours and their mirror images in the tank walls, as eq. (10)'s F
 // is (mps/mirror_planes.hpp): a uniform lattice next to a wall has grad C = 0, and the dry wall
-// above the water line does not push surface particles off it. At a free-surface particle the
-// component along the surface normal n_i = F_i / |F_i| is removed, dr_i -= (dr_i . n_i) n_i, so
-// the surface is not moved through; |dr_i| is capped at max_shift. The velocity is carried to
+// above the water line does not push surface particles off it. At a free-surface particle, and
+// at a particle with a free-surface particle among its neighbours (where grad C points into the
+// water only because the air holds no particles), the component along the normal
+// n_i = F_i / |F_i| is removed, dr_i -= (dr_i . n_i) n_i, so that the layers under the surface
+// are not pushed up through it; |dr_i| is capped at max_shift. The velocity is carried to
 // the new position to first order, u_i += (dr_i . grad) u_i, with the MPS gradient over the fluid
 // neighbours D/n0 sum_j (u_j - u_i) ((r_j - r_i) . dr_i) W(r_ij) / |r_ij|^2. The pressure is not
 // corrected: the next step solves it anew. No MPI, no PETSc.
@@ -31,8 +33,13 @@ Vec3 concentrationGradient(const MpsOperators &operators, const std::vector<Vec3
                            const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
                            const Vec3 &tank_size);
 
-/// dr_i from grad C_i, the particle's speed and the step's dt; at a surface particle (surface
-/// true) without its component along the unit outward normal.
+/// Fluid particle i is on the free surface or has a free-surface particle among the fluid
+/// neighbours of its narrow row.
+bool nearFreeSurface(const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
+                     const NeighborRows &narrow, std::size_t i);
+
+/// dr_i from grad C_i, the particle's speed and the step's dt; at or next to the free surface
+/// (surface true) without its component along the unit outward normal.
 Vec3 shiftDisplacement(const ShiftingModel &model, double spacing, const Vec3 &concentration_gradient, double speed,
                        double dt, bool surface, const Vec3 &normal);
 

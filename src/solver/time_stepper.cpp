@@ -522,7 +522,7 @@ void TimeStepper::shiftParticles() {
   std::vector<Vec3> velocity_change(owned);
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
-    const bool surface = m_particles.surface()[i] != 0;
+    const bool surface = nearFreeSurface(kind, m_particles.surface(), m_neighbors.narrow, i);
     const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size) : Vec3{};
     const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size);
     shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);

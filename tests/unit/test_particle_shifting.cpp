@@ -28,7 +28,7 @@ struct ShiftedBlock {
   }
   Vec3 shift(std::size_t i) const {
     const auto &x = particles.position();
-    const bool surface = particles.surface()[i] != 0;
+    const bool surface = nearFreeSurface(particles.kind(), particles.surface(), list.narrow, i);
     const Vec3 normal = surface ? surfaceNormal(ops, x, particles.kind(), list.narrow, i, config.tank_size) : Vec3{};
     const Vec3 gradient = concentrationGradient(ops, x, particles.kind(), list.narrow, i, config.tank_size);
     return shiftDisplacement(model, l0, gradient, speed, dt, surface, normal);
@@ -88,6 +88,20 @@ TEST_CASE("a free-surface particle is shifted along the surface only", "[shiftin
   CHECK(std::abs(dot(gradient, normal)) > 0.1 * norm(gradient)); // the unconstrained shift would cross the surface
   CHECK(std::abs(dot(shift, normal)) < 1e-12 * norm(shift));
   CHECK(shift.x < 0.0); // back, away from the crowded side
+}
+
+TEST_CASE("the layer under the surface is not pushed up into it", "[shifting]") {
+  ShiftedBlock block;
+  block.classify();
+  const double under = 0.1 - 1.5 * block.l0;
+  const std::size_t i = block.nearest({0.205, 0.105, under});
+  REQUIRE_FALSE(block.particles.surface()[i]);
+  const Vec3 gradient = concentrationGradient(block.ops, block.particles.position(), block.particles.kind(),
+                                              block.list.narrow, i, block.config.tank_size);
+  INFO("grad C " << gradient.x << ", " << gradient.y << ", " << gradient.z);
+  CHECK(gradient.z < -0.1); // 1/m: no particles above the surface, so C seems to fall upwards
+  CHECK(nearFreeSurface(block.particles.kind(), block.particles.surface(), block.list.narrow, i));
+  CHECK(std::abs(block.shift(i).z) < 1e-15); // ... but the shift does not lift it
 }
 
 TEST_CASE("the shift carries a linear velocity field along exactly in the interior", "[shifting]") {
