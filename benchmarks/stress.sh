@@ -6,9 +6,11 @@
 # SCALE multiplies the simulated times (1: Case A at resonance 5 s, a 15 deg pitch near resonance
 # 5 s, Case D 5 s, a dam break 2 s; the issue asks for 30 s of Case A and 20 s of Case D: SCALE 6
 # and 4). Variants of each case: its own dt (time.dt and time.courant as the case has them), a
-# fixed dt of 2x and 4x the case's (time.courant 0), and time.courant 0.5 with dt up to 4x.
+# fixed dt of 2x and 4x the case's (time.courant 0), and time.courant 0.1, 0.3 or 0.5 with dt up
+# to 4x (courant0.1, courant0.3, courant0.5; 0.5 is refused when it is beyond the halo's reach).
 # Runs PARALLEL at a time; run times are upper bounds when they share the machine (not a timing).
 # CASES (environment) picks cases by name, for example CASES="caseA_resonance caseD"; all by default.
+# TABLE_ONLY=1 prints the table of runs already in OUT without running them again.
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 scale="${1:-1}"; ranks="${2:-1}"; binary="${3:-$root/build/mpslosh}"; out="${4:-$root/runs/stress}"; parallel="${5:-2}"
@@ -33,7 +35,7 @@ for spec in "${cases[@]}"; do
       case) echo "${name}__case|$file|$opts" ;;
       dt2x) echo "${name}__dt2x|$file|$opts -time_dt $d2 -time_courant 0" ;;
       dt4x) echo "${name}__dt4x|$file|$opts -time_dt $d4 -time_courant 0" ;;
-      courant0.5) echo "${name}__courant0.5|$file|$opts -time_dt $d4 -time_courant 0.5" ;;
+      courant0.1|courant0.3|courant0.5) echo "${name}__$v|$file|$opts -time_dt $d4 -time_courant ${v#courant}" ;;
     esac
   done >> "$jobs_file"
 done
@@ -45,7 +47,7 @@ run_one() {
   echo "$?" > "$dir.status"
 }
 export -f run_one; export out ranks binary root
-xargs -P "$parallel" -I{} bash -c 'run_one "$@"' _ {} < "$jobs_file"
+[[ -n "${TABLE_ONLY:-}" ]] || xargs -P "$parallel" -I{} bash -c 'run_one "$@"' _ {} < "$jobs_file"
 /usr/bin/python3 - "$out" "$jobs_file" <<'PY'
 import json, os, re, sys
 out, jobs = sys.argv[1], sys.argv[2]
