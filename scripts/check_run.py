@@ -239,7 +239,9 @@ def check_errors(args):
     empty = write(os.path.join(out, "empty.yaml"), "")
     binary = write(os.path.join(out, "binary.yaml"), b"\x7fELF\x02\x01\x01" + bytes(range(256)) * 4, "wb")
     short = [args.case, "-output_dir", os.path.join(out, "run"), "-time_end", "0.005"]
-    failing = [args.case, "-output_dir", os.path.join(out, "failing"), "-time_end", "0.04", "-gravity", "3000"]
+    # fixed steps (time.courant 0): a Courant-limited run keeps dt under l0 / (6 m/s) and would not fail
+    failing = [args.case, "-output_dir", os.path.join(out, "failing"), "-time_end", "0.04", "-gravity", "3000",
+               "-time_courant", "0"]
     valid = os.path.join(out, "valid")  # a finished run: its folder, its checkpoint
     prepared = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300)
     motion = {name: write(os.path.join(out, name + ".csv"), "time,surge\n" + rows) for name, rows in (
@@ -287,7 +289,7 @@ def check_errors(args):
         ("restart from a checkpoint with 8 bytes overwritten", short + ["-restart", corrupted],
          "corrupted.h5: the particle data do not match the checkpoint's checksum"),
         ("time step too large even at 1/8", [args.case, "-output_dir", os.path.join(out, "run"), "-time_dt", "0.5",
-                                             "-time_end", "1"], "reduce time.dt"),
+                                             "-time_courant", "0", "-time_end", "1"], "reduce time.dt"),
         ("output folder that cannot be created", [args.case, "-output_dir", os.path.join(not_a_folder, "run")],
          "cannot create output folder"),
         ("output folder that cannot be written", [args.case, "-output_dir", "/proc/self"],
@@ -303,8 +305,8 @@ def check_errors(args):
             checks.append((name, False, "hung (no exit within 300 s)"))
             continue
         checks.append(one_line(name, result, expected))
-    retried = run(args, [args.case, "-output_dir", os.path.join(out, "retried"), "-time_dt", "0.05", "-time_end", "0.2"],
-                  timeout=300)
+    retried = run(args, [args.case, "-output_dir", os.path.join(out, "retried"), "-time_dt", "0.05", "-time_courant", "0",
+                         "-time_end", "0.2"], timeout=300)
     checks.append(("a time step too large for the first steps is retried at half the dt and the run completes",
                    retried.returncode == 0 and "taking the step again with dt = 0.025 s" in retried.stdout,
                    f"exit {retried.returncode}, {[l for l in retried.stdout.splitlines() if 'warning' in l][:2]}"))

@@ -17,6 +17,12 @@ enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 /// move 0.5 (particles.skin - kNeighborListSkin) l0 in a step before the halo misses a neighbour.
 constexpr double kNeighborListSkin = 0.05;
 
+/// A time step above l0 / this speed is past what still water stood calmly (measured by
+/// benchmarks/dt_limit.py: about l0 / (4-5 m/s) at l0 = 0.025 and 0.0125 m, docs/stability.md).
+/// A Courant-limited run (time.courant > 0) keeps dt at or below l0 / kCalmStepSpeed; a fixed
+/// time.dt above it is warned of.
+constexpr double kCalmStepSpeed = 6.0; // m/s
+
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };
 

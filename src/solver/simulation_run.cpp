@@ -301,9 +301,6 @@ private:
 /// A step that fails is taken again with half its dt up to this many times before the run stops.
 constexpr int kStepRetries = 3;
 
-/// time.dt above l0 / this speed is warned of: measured in still water (benchmarks/dt_limit.py,
-/// docs/stability.md), steps up to l0 / (4-5 m/s) stayed calm at l0 = 0.025 and 0.0125 m.
-constexpr double kCalmStepSpeed = 6.0; // m/s
 
 /// summary.json's layout: 1 with "format_version" (before it the file carried none).
 constexpr int kSummaryFormat = 1;
@@ -469,10 +466,15 @@ void SimulationRun::announce() const {
               m_config.stepCount(), m_config.courant > 0 ? "; dt shrinks where the Courant limit needs it" : "");
   for (const std::string &note : m_stepper.lattice().fitNotes()) std::printf("mpslosh: warning: %s\n", note.c_str());
   const double calm_dt = m_config.spacing / kCalmStepSpeed;
-  if (m_config.dt > calm_dt)
+  if (m_config.dt > calm_dt && m_config.courant > 0)
+    std::printf("mpslosh: note: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
+                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md): the Courant-limited dt stays "
+                "at or below %.3g s\n",
+                m_config.dt, kCalmStepSpeed, calm_dt, calm_dt);
+  else if (m_config.dt > calm_dt)
     std::printf("mpslosh: warning: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
-                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md); expect steps that fail and are taken again at half their dt, or set "
-                "time.dt <= %.3g s\n",
+                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md); expect steps that fail and are "
+                "taken again at half their dt, or set time.dt <= %.3g s\n",
                 m_config.dt, kCalmStepSpeed, calm_dt, calm_dt);
   std::fflush(stdout);
 }

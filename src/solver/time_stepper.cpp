@@ -32,8 +32,8 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_cell_grid(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                   (config.mps.re_laplacian + kNeighborListSkin) * config.spacing / kNeighborBinsPerRadius),
       m_pressure(m_comm, m_operators) {
-  m_dt = config.dt;
-  m_previous_dt = config.dt;
+  m_dt = largestDt();
+  m_previous_dt = m_dt;
   m_energy_budget = config.energy_budget;
   createParticles();
 }
@@ -173,8 +173,15 @@ double TimeStepper::retryWithHalfStep() {
   return m_dt;
 }
 
+double TimeStepper::largestDt() const {
+  // a Courant-limited run knows no speed before its first step and reacts to the last step's
+  // speed only: the calm limit keeps a time.dt set too large from kicking the particles first
+  if (m_config.courant > 0) return std::min(m_config.dt, m_config.spacing / kCalmStepSpeed);
+  return m_config.dt;
+}
+
 void TimeStepper::chooseNextDt(double max_velocity) {
-  double next = m_config.dt;
+  double next = largestDt();
   if (m_config.courant > 0 && max_velocity > 0)
     next = std::min(next, m_config.courant * m_config.spacing / max_velocity);
   // a Courant limit that chases a blow-up would take millions of steps to reach time.end: stop
@@ -255,8 +262,8 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_dt_origin_step = state.dt_origin_step;
   m_dt_hold_until_step = state.dt_hold_until_step;
   m_previous_dt = state.previous_dt;
-  if (m_dt > m_config.dt) { // a restart with a smaller time.dt: it holds from here on
-    m_dt = m_config.dt;
+  if (m_dt > largestDt()) { // a restart with a smaller time.dt: it holds from here on
+    m_dt = largestDt();
     m_dt_origin_time = m_time;
     m_dt_origin_step = m_step;
   }

@@ -145,6 +145,8 @@ private:
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
   void chooseNextDt(double max_velocity);
+  /// time.dt, and with time.courant > 0 at most l0 / kCalmStepSpeed (core/model_choices.hpp).
+  double largestDt() const;
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
 
