@@ -182,7 +182,7 @@ void addParticlesAndTime(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.dt; }));
   keys.push_back(bound(number("time.courant", "-", 0.2, between(0, false, 0.5, false),
                               "dt <= courant l0 / max |u| of the fluid, chosen after every step (grows at most "
-                              "25 % a step; 0 = fixed dt)"),
+                              "25 % a step, never above l0 / (6 m/s): docs/stability.md; 0 = fixed dt)"),
                        [](auto &c) -> auto & { return c.courant; }));
 }
 
