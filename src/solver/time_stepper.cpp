@@ -514,34 +514,27 @@ void TimeStepper::correct() {
 
 void TimeStepper::shiftParticles() {
   const std::size_t owned = m_particles.ownedCount();
-  if (m_energy_budget) {
-    m_shift_velocity_change.assign(owned, Vec3{});
-    m_shift_position_change.assign(owned, Vec3{});
-  }
-  if (m_shifting.coefficient <= 0) return;
+  const bool shifting = m_shifting.coefficient > 0;
+  if (!shifting && !m_energy_budget) return;
+  m_shift.assign(owned, Vec3{}); // zero without shifting: the energy budget reads them
+  m_shift_velocity_change.assign(owned, Vec3{});
+  if (!shifting) return;
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
   m_halo.gather(x); // the ghosts at their corrected positions and velocities
   m_halo.gather(u);
   const auto &kind = m_particles.kind();
-  std::vector<Vec3> &shift = m_shift;
-  shift.assign(owned, Vec3{});
-  std::vector<Vec3> velocity_change(owned);
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
     const bool surface = nearFreeSurface(kind, m_particles.surface(), m_neighbors.narrow, i);
     const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size) : Vec3{};
     const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size);
-    shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);
-    velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow, i, shift[i]);
+    m_shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);
+    m_shift_velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow, i, m_shift[i]);
   }
   for (std::size_t i = 0; i < owned; ++i) { // after every gradient: they read the unshifted positions
-    x[i] += shift[i];
-    u[i] += velocity_change[i];
-  }
-  if (m_energy_budget) {
-    m_shift_position_change = shift;
-    m_shift_velocity_change = velocity_change;
+    x[i] += m_shift[i];
+    u[i] += m_shift_velocity_change[i];
   }
 }
 
@@ -611,7 +604,7 @@ EnergyBudget TimeStepper::reduceEnergy() const {
     const Vec3 &collision_change = m_collision_change[i];
     const Vec3 &clamp_change = m_clamp_velocity_change[i];
     const Vec3 &shift_change = m_shift_velocity_change[i];
-    const Vec3 &shift_move = m_shift_position_change[i];
+    const Vec3 &shift_move = m_shift[i];
     const Vec3 body_change = u[i] - m_start_velocity[i] - viscous_change - collision_change - pressure_change -
                              shift_change - clamp_change;
     local[0] += 0.5 * norm2(u[i]);
@@ -658,7 +651,8 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   const double n0 = m_operators.reference().n0_gradient;
   // maxima over ranks: [max |u|, max displacement, -min ratio, max ratio, bad id]
   std::vector<double> local{0.0, 0.0, -1e300, 0.0, -1.0};
-  std::vector<double> interior{0.0, 0.0}; // sums over ranks: n*/n0 and count, fluid not on the surface
+  // sums over ranks: [wall clamps, n*/n0 and count of fluid not on the surface]
+  std::vector<double> summed{wall_clamps, 0.0, 0.0};
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.isFluid(i)) continue;
     const double speed = norm(u[i]);
@@ -672,8 +666,8 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
     const double ratio = n[i] / n0;
     if (!m_particles.surface()[i]) {
       local[2] = std::max(local[2], -ratio);
-      interior[0] += ratio;
-      interior[1] += 1.0;
+      summed[1] += ratio;
+      summed[2] += 1.0;
     }
     local[3] = std::max(local[3], ratio);
   }
@@ -684,10 +678,10 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   f.min_density_ratio = -global[2];
   f.max_density_ratio = global[3];
   f.bad_particle = global[4];
-  const std::vector<double> interior_sum = m_comm.sum(interior);
-  f.mean_density_ratio = interior_sum[1] > 0 ? interior_sum[0] / interior_sum[1] : 0.0;
+  const std::vector<double> sums = m_comm.sum(summed);
+  f.wall_clamps = sums[0];
+  f.mean_density_ratio = sums[2] > 0 ? sums[1] / sums[2] : 0.0;
   f.collisions = static_cast<double>(m_collisions);
-  f.wall_clamps = m_comm.sum(wall_clamps);
   if (m_energy_budget) f.energy = reduceEnergy();
   return f;
 }

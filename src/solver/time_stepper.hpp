@@ -195,8 +195,7 @@ private:
   CheckpointState m_last_good_state;
   bool m_energy_budget = false;         ///< output.energy_budget
   std::vector<Vec3> m_clamp_velocity_change, m_clamp_position_change; ///< owned: enforceWalls (energy budget)
-  std::vector<Vec3> m_shift_velocity_change, m_shift_position_change; ///< owned: shiftParticles (energy budget)
-  std::vector<Vec3> m_shift; ///< owned: this step's particle shifts
+  std::vector<Vec3> m_shift, m_shift_velocity_change; ///< owned: this step's particle shifts and their du
   std::vector<Vec3> m_unclamped_change; ///< owned: -dt grad P / rho before the clamp (energy budget)
   std::vector<double> m_unclamped_pressure; ///< owned and ghost, before the clamp (energy budget only)
   long m_list_rebuilds = 0; ///< steps whose collisions moved a particle more than half the list skin
