@@ -26,6 +26,13 @@ public:
   using Error::Error;
 };
 
+/// The flow has blown up (a speed no sloshing flow reaches): the state itself is lost, so a
+/// smaller step from the last good step would not help and the run stops at once.
+class UnstableFlowError : public SimulationError {
+public:
+  using SimulationError::SimulationError;
+};
+
 /// A PETSc call returned an error code.
 class PetscFailure : public Error {
 public:

@@ -499,6 +499,8 @@ void SimulationRun::run() {
     try {
       afterStep(m_stepper.advance());
       retries = 0;
+    } catch (const UnstableFlowError &e) { // no retry: a smaller step would start from a blown-up state
+      throw SimulationError(std::string(e.what()) + "; " + saveLastGoodStep());
     } catch (const SimulationError &e) { // every rank throws together (the checks are reduced)
       if (retries == kStepRetries)
         throw SimulationError(std::string(e.what()) + " (tried at its dt and at 1/2 to 1/" +

@@ -189,7 +189,7 @@ void TimeStepper::chooseNextDt(double max_velocity) {
   const double largest_side = std::max({m_config.tank_size.x, m_config.tank_size.y, m_config.tank_size.z});
   const double blow_up_speed = kBlowUpSpeedFactor * std::sqrt(m_config.gravity * largest_side);
   if (max_velocity > blow_up_speed)
-    throw SimulationError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
+    throw UnstableFlowError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
                           " m/s, more than " + std::to_string(kBlowUpSpeedFactor) + " sqrt(g L) = " +
                           std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
                           "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
