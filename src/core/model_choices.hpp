@@ -22,6 +22,8 @@ constexpr double kNeighborListSkin = 0.05;
 /// A Courant-limited run (time.courant > 0) keeps dt at or below l0 / kCalmStepSpeed; a fixed
 /// time.dt above it is warned of.
 constexpr double kCalmStepSpeed = 6.0; // m/s
+/// l0 / kCalmStepSpeed, in seconds.
+constexpr double calmStepLimit(double spacing) { return spacing / kCalmStepSpeed; }
 
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };

@@ -301,7 +301,6 @@ private:
 /// A step that fails is taken again with half its dt up to this many times before the run stops.
 constexpr int kStepRetries = 3;
 
-
 /// summary.json's layout: 1 with "format_version" (before it the file carried none).
 constexpr int kSummaryFormat = 1;
 
@@ -465,17 +464,14 @@ void SimulationRun::announce() const {
               static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.time_end,
               m_config.stepCount(), m_config.courant > 0 ? "; dt shrinks where the Courant limit needs it" : "");
   for (const std::string &note : m_stepper.lattice().fitNotes()) std::printf("mpslosh: warning: %s\n", note.c_str());
-  const double calm_dt = m_config.spacing / kCalmStepSpeed;
-  if (m_config.dt > calm_dt && m_config.courant > 0)
-    std::printf("mpslosh: note: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
-                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md): the Courant-limited dt stays "
-                "at or below %.3g s\n",
-                m_config.dt, kCalmStepSpeed, calm_dt, calm_dt);
-  else if (m_config.dt > calm_dt)
-    std::printf("mpslosh: warning: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
-                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md); expect steps that fail and are "
-                "taken again at half their dt, or set time.dt <= %.3g s\n",
-                m_config.dt, kCalmStepSpeed, calm_dt, calm_dt);
+  const double calm_dt = calmStepLimit(m_config.spacing);
+  if (m_config.dt > calm_dt)
+    std::printf("mpslosh: %s: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
+                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md)%s%.3g s\n",
+                m_config.courant > 0 ? "note" : "warning", m_config.dt, kCalmStepSpeed, calm_dt,
+                m_config.courant > 0 ? ": the Courant-limited dt stays at or below "
+                                     : "; expect steps that fail and are taken again at half their dt, or set time.dt <= ",
+                calm_dt);
   std::fflush(stdout);
 }
 

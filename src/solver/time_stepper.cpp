@@ -149,6 +149,7 @@ StepFigures TimeStepper::advance() {
   const double limit = haloReachLimit();
   if (figures.max_displacement > limit)
     throw SimulationError(runawayMessage(m_step, m_time, figures.max_displacement));
+  checkBlowUp(figures.max_velocity);
   chooseNextDt(figures.max_velocity);
   return figures;
 }
@@ -173,10 +174,22 @@ double TimeStepper::retryWithHalfStep() {
   return m_dt;
 }
 
+void TimeStepper::checkBlowUp(double max_velocity) const {
+  // a Courant limit that chases a blow-up would take millions of steps to reach time.end: stop
+  // at a speed no sloshing flow reaches (ARCHITECTURE.md, "Errors")
+  const double largest_side = std::max({m_config.tank_size.x, m_config.tank_size.y, m_config.tank_size.z});
+  const double blow_up_speed = kBlowUpSpeedFactor * std::sqrt(m_config.gravity * largest_side);
+  if (max_velocity > blow_up_speed)
+    throw UnstableFlowError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
+                            " m/s, more than " + std::to_string(kBlowUpSpeedFactor) + " sqrt(g L) = " +
+                            std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
+                            "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
+}
+
 double TimeStepper::largestDt() const {
   // a Courant-limited run knows no speed before its first step and reacts to the last step's
   // speed only: the calm limit keeps a time.dt set too large from kicking the particles first
-  if (m_config.courant > 0) return std::min(m_config.dt, m_config.spacing / kCalmStepSpeed);
+  if (m_config.courant > 0) return std::min(m_config.dt, calmStepLimit(m_config.spacing));
   return m_config.dt;
 }
 
@@ -184,15 +197,6 @@ void TimeStepper::chooseNextDt(double max_velocity) {
   double next = largestDt();
   if (m_config.courant > 0 && max_velocity > 0)
     next = std::min(next, m_config.courant * m_config.spacing / max_velocity);
-  // a Courant limit that chases a blow-up would take millions of steps to reach time.end: stop
-  // at a speed no sloshing flow reaches (ARCHITECTURE.md, "Errors")
-  const double largest_side = std::max({m_config.tank_size.x, m_config.tank_size.y, m_config.tank_size.z});
-  const double blow_up_speed = kBlowUpSpeedFactor * std::sqrt(m_config.gravity * largest_side);
-  if (max_velocity > blow_up_speed)
-    throw UnstableFlowError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
-                          " m/s, more than " + std::to_string(kBlowUpSpeedFactor) + " sqrt(g L) = " +
-                          std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
-                          "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
   next = std::min(next, 1.25 * m_dt); // a slow rise: the speed that allowed it may come back
   if (m_step < m_dt_hold_until_step) next = std::min(next, m_dt); // a retry's dt holds
   const double left = m_config.time_end - m_time;

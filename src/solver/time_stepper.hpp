@@ -138,6 +138,8 @@ private:
   /// A fluid speed above this times sqrt(g L) (L the largest tank side) stops the run: no
   /// sloshing flow comes near it (a free fall the tank's height reaches sqrt(2 g H)), a blow-up does.
   static constexpr double kBlowUpSpeedFactor = 20.0;
+  /// Throws UnstableFlowError when the step left a fluid speed above kBlowUpSpeedFactor sqrt(g L).
+  void checkBlowUp(double max_velocity) const;
   /// Steps a retried step's dt holds before it may rise again.
   static constexpr long kRetryHoldSteps = 20;
   /// The largest particle shift of one step, in l0.
@@ -145,7 +147,7 @@ private:
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
   void chooseNextDt(double max_velocity);
-  /// time.dt, and with time.courant > 0 at most l0 / kCalmStepSpeed (core/model_choices.hpp).
+  /// time.dt, and with time.courant > 0 at most calmStepLimit (core/model_choices.hpp).
   double largestDt() const;
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
