@@ -353,6 +353,15 @@ void addMps(std::vector<CaseKey> &keys) {
                              std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
                                                        GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
+  keys.push_back(boundChoice(
+      choice("mps.surface_condition", "particles",
+             {{"particles", "P = 0 on the surface particles, rows truncated beyond them (the paper's)"},
+              {"completed", "P = 0 on the surface particles, rows completed at the quasi-static pressure"},
+              {"half_layer", "completed, the water line l0/2 beyond the surface particles' centres"}},
+             "where the free surface's P = 0 of eq. 8 holds"),
+      std::vector<SurfaceCondition>{SurfaceCondition::Particles, SurfaceCondition::Completed,
+                                    SurfaceCondition::HalfLayer},
+      [](auto &c) -> auto & { return c.mps.surface_condition; }));
   keys.push_back(bound(flag("mps.clamp_negative_pressure", true, "set negative pressure to 0 after each solve"),
                        [](auto &c) -> auto & { return c.mps.clamp_negative_pressure; }));
   keys.push_back(bound(number("mps.shifting", "-", 0.0, between(0, false, 20, false),

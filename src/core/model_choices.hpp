@@ -11,6 +11,18 @@ namespace mps {
 /// corrective matrix with Koshizuka's P_j - min(P), repulsive like eq. (5) (CorrectedMinimum).
 enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 
+/// Where the free surface's P = 0 of eq. (8) holds (ARCHITECTURE.md, "The free-surface condition"):
+///  - Particles: on the surface particles themselves, whose PPE neighbours beyond the surface are
+///    missing from the rows (the paper's). In still water the first step then reads rho g (d - z)
+///    +3.6 % at 4.01 l0 and -6.5 % at 2.1 l0 (docs/validation.md).
+///  - Completed: P = 0 on the surface particles, each row completed with the neighbours it lacks
+///    at the quasi-static pressure P_i + rho f . r (as the dummies are): a hydrostatic field is
+///    exact on every row, the water line at the surface particles' centres.
+///  - HalfLayer: Completed, with the water line half a spacing beyond the surface particles'
+///    centres, where a particle's volume ends: a surface particle carries
+///    P = max(0, -rho f . n l0 / 2), n its outward normal.
+enum class SurfaceCondition { Particles, Completed, HalfLayer };
+
 /// The neighbour lists' skin beyond the support radii, in l0: collisions move particles by
 /// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens
 /// the rows by (1 + 0.05/4.01)^3 - 1 = 3.8 % (Laplacian) and 7.3 % (gradient). A particle may

@@ -55,9 +55,9 @@ SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3>
     const std::size_t j = wide.index[k];
     if (kind[j] != ParticleKind::Fluid) continue;
     const double d2 = norm2(x[j] - image);
-    if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0;
+    if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0, state.mirrored = static_cast<std::int64_t>(j);
   }
-  if (!found) state.surface = true; // dry
+  if (!found) state.surface = state.dry = true;
   return state;
 }
 

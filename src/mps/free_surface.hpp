@@ -37,6 +37,9 @@ struct FreeSurfaceCriterion {
 struct SurfaceState {
   double number_density = 0.0;
   bool surface = false;
+  /// classifyWall: the fluid particle the wall particle mirrors (local index); -1 when dry
+  std::int64_t mirrored = -1;
+  bool dry = false; ///< classifyWall: no fluid particle within l0 of the image (then surface too)
 };
 SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
                            const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
@@ -47,6 +50,15 @@ SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCrite
 /// 0 where F vanishes.
 Vec3 surfaceNormal(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
                    const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);
+
+/// The Dirichlet pressure of a surface particle under SurfaceCondition::HalfLayer: the water line
+/// lies l0/2 beyond its centre along the outward normal n, so that P = -G . n l0/2 with G = rho f
+/// the quasi-static gradient, and 0 where that is negative (f pointing out of the water, as under
+/// an overhanging sheet).
+inline double halfLayerPressure(const Vec3 &quasi_static_gradient, const Vec3 &normal, double spacing) {
+  const double p = -0.5 * spacing * dot(quasi_static_gradient, normal);
+  return p > 0 ? p : 0.0;
+}
 
 /// Free-surface state of a wall particle i, given the states of the fluid particles: a wall
 /// particle mirrors the fluid particle nearest to its mirror image inside the tank and shares

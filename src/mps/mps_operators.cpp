@@ -137,15 +137,25 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
 
 namespace mps {
 
-double MpsOperators::dummyLaplacian(const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
-                                    const NeighborRows &wide, std::size_t i, const Vec3 &dummy_gradient) const {
+double MpsOperators::knownLaplacian(const std::vector<Vec3> &x, const std::vector<double> &p,
+                                    const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
+                                    const NeighborRows &wide, std::size_t i, const Vec3 &dummy_gradient,
+                                    bool complete_row) const {
   double lap = 0.0;
+  Vec3 moment; // sum_j W r_ij over the row: minus the first moment of the neighbours it lacks
   for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
     const std::size_t j = wide.index[k];
-    if (kind[j] != ParticleKind::Dummy) continue;
+    if (complete_row && surface[j] == kDryWall) continue; // completed like the missing neighbours
     const Vec3 rij = x[j] - x[i];
-    lap += m_wl(norm(rij)) * dot(dummy_gradient, rij);
+    const double w = m_wl(norm(rij));
+    if (w == 0.0) continue;
+    moment += w * rij;
+    if (kind[j] == ParticleKind::Dummy)
+      lap += w * dot(dummy_gradient, rij);
+    else if (surface[j])
+      lap += w * p[j];
   }
+  if (complete_row) lap -= dot(dummy_gradient, moment);
   return m_laplacian_scale * lap;
 }
 

@@ -75,11 +75,20 @@ public:
                         const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
                         const Vec3 &dummy_gradient) const;
 
-  /// The dummy neighbours' share of eq. (6) for P with the same extrapolation,
-  /// 2D/(n0 lambda) sum_{j dummy} W(r_ij) G_i . (r_j - r_i): a known term, moved to the PPE's
-  /// right-hand side so that the matrix stays symmetric.
-  double dummyLaplacian(const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind, const NeighborRows &wide,
-                        std::size_t i, const Vec3 &dummy_gradient) const;
+  /// The share of eq. (6) at row i that the pressures known before the solve give, moved to the
+  /// PPE's right-hand side so that the matrix stays symmetric:
+  ///  - dummies at P_i + G_i . r_ij (their Neumann extrapolation), G_i = rho f_i;
+  ///  - surface neighbours at their Dirichlet pressure p[j] (0, or the half layer's value);
+  ///  - with `complete_row`, the neighbours that a full neighbourhood holds and the row lacks
+  ///    (those beyond a free surface) at the same extrapolation P_i + G_i . r: a full
+  ///    neighbourhood's sum W r vanishes, so theirs is -sum_j W r_ij over the row, and their
+  ///    share is -2D/(n0 lambda) G_i . sum_j W r_ij. Eq. (6) is then exact for a field of
+  ///    gradient G_i on any row, as it already was in the interior of a regular lattice. Dry wall
+  ///    particles (surface() == kDryWall) then count among the missing: they stand where the
+  ///    water is not, so their P = 0 would hold the pressure above the extrapolation.
+  double knownLaplacian(const std::vector<Vec3> &x, const std::vector<double> &p, const std::vector<ParticleKind> &kind,
+                        const std::vector<std::uint8_t> &surface, const NeighborRows &wide, std::size_t i,
+                        const Vec3 &dummy_gradient, bool complete_row) const;
 
   /// Velocity change of fluid particle i from the collision model over its narrow row;
   /// returns the number of colliding pairs. Walls and dummies count as fixed and heavy.

@@ -25,6 +25,9 @@ enum class ParticleKind : std::uint8_t {
 using GlobalId = std::int64_t;
 using GlobalRow = std::int64_t; ///< row of the distributed PPE matrix; -1 for dummies
 
+/// ParticleSet::surface() of a dry wall particle (truthy like a surface particle's 1).
+constexpr std::uint8_t kDryWall = 2;
+
 class ParticleSet {
 public:
   std::size_t ownedCount() const { return m_owned; }
@@ -42,6 +45,8 @@ public:
   std::vector<ParticleKind> &kind() { return m_kind; }
   std::vector<GlobalId> &globalId() { return m_global_id; }
   std::vector<double> &numberDensity() { return m_number_density; }
+  /// 0 interior, 1 surface (a Dirichlet pressure), kDryWall a wall particle with no water at its
+  /// mirror image (P = 0; mps/free_surface.hpp)
   std::vector<std::uint8_t> &surface() { return m_surface; }
   std::vector<GlobalRow> &ppeRow() { return m_ppe_row; }
 

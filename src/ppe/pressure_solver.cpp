@@ -190,6 +190,7 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
       for (std::int64_t k = neighbors.begin(i); k < neighbors.end(i); ++k) {
         const std::size_t j = neighbors.index[k];
         if (kind[j] == ParticleKind::Dummy) continue;
+        if (m_complete_rows && surface[j] == kDryWall) continue; // completed on the right-hand side
         const double r2 = norm2(x[j] - x[i]);
         if (r2 >= re2) continue;
         const double a = scale * weight(std::sqrt(r2));
@@ -338,8 +339,9 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscCall(VecGetArray(m_solution, &p));
   for (std::int64_t r = 0; r < m_local_rows; ++r) {
     const std::size_t i = m_row_particle[r];
-    b[r] = particles.surface()[i] ? 0.0 : -rhs[i];
-    p[r] = particles.surface()[i] ? 0.0 : pressure[i];
+    // a surface row is the identity scaled: its solution is the Dirichlet pressure it carries
+    b[r] = particles.surface()[i] ? m_identity_scale * pressure[i] : -rhs[i];
+    p[r] = pressure[i];
   }
   PetscCall(VecRestoreArray(m_rhs, &b));
   PetscCall(VecRestoreArray(m_solution, &p));

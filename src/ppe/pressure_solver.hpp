@@ -4,12 +4,13 @@
 //
 // Unknowns: every fluid and every wet first-layer wall particle (one with neighbour rows), owned rows on each
 // rank, numbered consecutively over the ranks by numberRows(). Dummies are no unknowns.
-// Row of an interior particle i (eq. 6 with Dirichlet P = 0 at surface particles):
+// Row of an interior particle i (eq. 6 with Dirichlet pressures at surface particles):
 //     sum_j a_ij (P_i - P_j) = -rhs_i,   a_ij = 2D/(n0 lambda) W(r_ij),
-// over non-dummy neighbours j; surface neighbours contribute to the diagonal only. This is
-// -(eq. 6) = -(eq. 8): symmetric positive definite, so CG applies. A surface particle keeps
-// its row as a scaled identity row with zero right-hand side, so the row count does not change
-// when particles reach or leave the surface.
+// over non-dummy neighbours j; surface neighbours contribute to the diagonal only (their known
+// pressure is in rhs_i, MpsOperators::knownLaplacian). This is -(eq. 6) = -(eq. 8): symmetric
+// positive definite, so CG applies. A surface particle keeps its row as a scaled identity row
+// whose right-hand side gives the pressure it carries (0, or mps.surface_condition half_layer's),
+// so the row count does not change when particles reach or leave the surface.
 //
 // Solver: KSP with options prefix "ppe_", default CG + hypre BoomerAMG with HMIS coarsening,
 // ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5, l1-Gauss-Seidel
@@ -54,13 +55,17 @@ public:
 
   /// Assembles the matrix for the particles' current positions and surface flags (owned and
   /// ghost), solves with right-hand side `rhs` (eq. 8, one entry per owned particle) and writes
-  /// the owned pressures. Throws SimulationError if the solver does not converge.
+  /// the owned pressures; a surface particle keeps the pressure it carries. Throws SimulationError if the solver does not converge.
   PressureSolveReport solve(ParticleSet &particles, const NeighborList &lists, const std::vector<double> &rhs);
 
   /// The solver's options in effect (after -ppe_* options were applied), without the "ppe_"
   /// prefix: KSP and PC type, tolerances, the BoomerAMG settings mpslosh chooses, setup_every;
   /// and the -ppe_* options it has not read (PetscOptionsLeftGet).
   SolverSettings settings() const;
+
+  /// With mps.surface_condition completed or half_layer, dry wall neighbours are no entries of
+  /// a row (MpsOperators::knownLaplacian completes them on the right-hand side).
+  void setCompleteRows(bool complete) { m_complete_rows = complete; }
 
   /// The assembled matrix of the last solve (for tests); nullptr before the first.
   Mat matrix() const { return m_matrix; }
@@ -105,6 +110,7 @@ private:
   PetscLogEvent m_assembly_event = 0;
   int m_setup_every = 1;         ///< -ppe_setup_every: preconditioner set up every so many solves
   int m_solves_since_setup = 0;
+  bool m_complete_rows = false; ///< setCompleteRows
 };
 
 } // namespace mps

@@ -35,6 +35,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
   m_dt = largestDt();
   m_previous_dt = m_dt;
   m_energy_budget = config.energy_budget;
+  m_pressure.setCompleteRows(config.mps.surface_condition != SurfaceCondition::Particles);
   createParticles();
 }
 
@@ -410,6 +411,7 @@ void TimeStepper::detectFreeSurface() {
   auto &surface = m_particles.surface();
   const std::size_t owned = m_particles.ownedCount();
   std::fill(surface.begin(), surface.end(), 0);
+  m_wall_mirror.assign(owned, -1);
   for (std::size_t i = 0; i < owned; ++i) // fluid first: the walls mirror their states
     if (m_particles.isFluid(i)) {
       const SurfaceState s = classifyFluid(m_operators, m_surface, x, kind, m_neighbors.narrow, i, m_config.tank_size);
@@ -422,7 +424,8 @@ void TimeStepper::detectFreeSurface() {
       const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, m_neighbors.wide, i,
                                             m_config.tank_size);
       n[i] = s.number_density;
-      surface[i] = s.surface;
+      surface[i] = s.dry ? kDryWall : static_cast<std::uint8_t>(s.surface);
+      m_wall_mirror[i] = s.mirrored;
     }
   m_halo.gather(surface);
 }
@@ -437,6 +440,9 @@ PressureSolveReport TimeStepper::solvePressure() {
   m_rhs.assign(m_particles.ownedCount(), 0.0);
   updateDummyGradient();
   updateSourceRate();
+  setSurfacePressure();
+  const bool complete_rows = m_config.mps.surface_condition != SurfaceCondition::Particles;
+  const auto &p = m_particles.pressure();
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
     // mixed source term of eq. (8), consistent for any sequence of steps (ARCHITECTURE.md):
@@ -444,15 +450,19 @@ PressureSolveReport TimeStepper::solvePressure() {
     // a = u^n / dt_prev + (u* - u^n) / dt (a = f at walls and dummies), tau fixed; at a constant
     // dt it is (1 - gamma) rho / dt div u* - gamma rho / dt^2 (n* - n0) / n0, the paper's eq. (8).
     const double divergence = m_operators.divergence(x, m_source_rate, m_neighbors.narrow, i);
-    // less the dummies' known share of the Laplacian (their Neumann extrapolation)
+    // less the known share of eq. (6): dummies (the Neumann extrapolation), surface neighbours
+    // (the Dirichlet pressure) and, with mps.surface_condition completed or half_layer, the
+    // neighbours the row lacks beyond the free surface
     m_rhs[i] = (1.0 - gamma) * rho * divergence - gamma * rho / (tau * tau) * (n[i] - n0) / n0 -
-               m_operators.dummyLaplacian(x, m_particles.kind(), m_neighbors.wide, i, m_dummy_gradient[i]);
+               m_operators.knownLaplacian(x, p, m_particles.kind(), m_particles.surface(), m_neighbors.wide, i,
+                                          m_dummy_gradient[i], complete_rows);
   }
   const PressureSolveReport report = m_pressure.solve(m_particles, m_neighbors, m_rhs);
   if (m_config.mps.clamp_negative_pressure) {
-    auto &p = m_particles.pressure();
-    if (m_energy_budget) m_unclamped_pressure.assign(p.begin(), p.begin() + static_cast<long>(m_particles.ownedCount()));
-    for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) p[i] = std::max(0.0, p[i]);
+    auto &pressure = m_particles.pressure();
+    if (m_energy_budget)
+      m_unclamped_pressure.assign(pressure.begin(), pressure.begin() + static_cast<long>(m_particles.ownedCount()));
+    for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) pressure[i] = std::max(0.0, pressure[i]);
   }
   m_halo.gather(m_particles.pressure());
   if (m_energy_budget && m_config.mps.clamp_negative_pressure) {
@@ -460,6 +470,32 @@ PressureSolveReport TimeStepper::solvePressure() {
     m_halo.gather(m_unclamped_pressure);
   }
   return report;
+}
+
+void TimeStepper::setSurfacePressure() {
+  // the Dirichlet pressure of every surface particle, owned and ghost, before the solve
+  // (mps.surface_condition; core/model_choices.hpp): 0, or the half layer's -rho f . n l0/2
+  auto &p = m_particles.pressure();
+  const auto &surface = m_particles.surface();
+  if (m_config.mps.surface_condition != SurfaceCondition::HalfLayer) {
+    for (std::size_t i = 0; i < m_particles.size(); ++i)
+      if (surface[i]) p[i] = 0.0;
+    return;
+  }
+  const auto &x = m_particles.position();
+  const auto &kind = m_particles.kind();
+  const std::size_t owned = m_particles.ownedCount();
+  for (std::size_t i = 0; i < owned; ++i)
+    if (surface[i] && m_particles.isFluid(i))
+      p[i] = halfLayerPressure(m_dummy_gradient[i],
+                               surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size),
+                               m_config.spacing);
+  m_halo.gather(p);
+  // a wall particle at the water line carries the value of the fluid particle it mirrors; dry: 0
+  for (std::size_t i = 0; i < owned; ++i)
+    if (surface[i] && kind[i] == ParticleKind::Wall)
+      p[i] = m_wall_mirror[i] >= 0 ? p[static_cast<std::size_t>(m_wall_mirror[i])] : 0.0;
+  m_halo.gather(p);
 }
 
 double TimeStepper::densityTimeScale() const {

@@ -123,6 +123,8 @@ private:
   PressureSolveReport solvePressure();
   void updateDummyGradient();
   void updateSourceRate();
+  /// The Dirichlet pressure of the surface particles (mps.surface_condition), owned and ghost.
+  void setSurfacePressure();
   /// tau of the density term of eq. (8): mps.density_time_scale, or time.dt when that is 0.
   double densityTimeScale() const;
   void correct();
@@ -174,6 +176,7 @@ private:
   std::vector<Vec3> m_start_velocity; ///< u^n of owned particles, for the source of eq. (8)
   std::vector<Vec3> m_source_rate;    ///< owned and ghost: the rate whose divergence eq. (8) removes
   std::vector<Vec3> m_viscous_change;
+  std::vector<std::int64_t> m_wall_mirror; ///< owned walls: the fluid particle each mirrors (-1: none)
   std::vector<RowRule> m_row_rules; ///< owned and ghost: which particles get neighbour rows
   std::vector<double> m_rhs;
   std::vector<Vec3> m_collision_change;

@@ -64,10 +64,11 @@ inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const N
       surface[i] = classifyFluid(ops, defaultSurfaceCriterion(), particles.position(), particles.kind(), list.narrow, i,
                                  tank_size).surface;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
-    if (particles.kind()[i] == ParticleKind::Wall)
-      surface[i] =
-          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size)
-              .surface;
+    if (particles.kind()[i] == ParticleKind::Wall) {
+      const SurfaceState s =
+          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size);
+      surface[i] = s.dry ? kDryWall : static_cast<std::uint8_t>(s.surface);
+    }
 }
 
 } // namespace mps::test

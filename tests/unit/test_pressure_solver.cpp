@@ -57,7 +57,8 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
   for (std::size_t i = 0; i < rhs.size(); ++i)
     if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
-      rhs[i] = -tank.ops.dummyLaplacian(tank.particles.position(), tank.particles.kind(), tank.list.wide, i, hydrostatic);
+      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
+                                          tank.particles.surface(), tank.list.wide, i, hydrostatic, false);
   solver.solve(tank.particles, tank.list, rhs);
   // P = 0 is imposed on the top layer, l0/2 below the water line d. The MPS Laplacian
   // (re = 4.01 l0) is truncated below that layer, which shifts the whole profile by a fraction
@@ -79,6 +80,97 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   CHECK(low_max - low_min < 0.15);
 }
 
+namespace {
+/// Still water's PPE with no source: the right-hand side is the known share of eq. (6) alone
+/// (MpsOperators::knownLaplacian), so that the solution shows where the boundary conditions put
+/// the pressure. Returns the largest |P - rho g (d - z)| over the fluid particles below the
+/// surface layer, in units of rho g l0, and where it is; `interior` the same over those farther
+/// than the Laplacian's reach from the side walls.
+struct HydrostaticError {
+  double worst = 0, interior = 0;
+  Vec3 where, interior_where;
+};
+HydrostaticError hydrostaticError(StillTank &tank, bool complete_rows) {
+  const Communicator comm(PETSC_COMM_WORLD);
+  PressureSolver solver(comm, tank.ops);
+  solver.setCompleteRows(complete_rows);
+  solver.numberRows(tank.particles, tank.list);
+  const double rho = 1000, g = 9.81, l0 = tank.config.spacing, depth = 0.1;
+  const Vec3 hydrostatic{0, 0, -rho * g};
+  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
+  for (std::size_t i = 0; i < rhs.size(); ++i)
+    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
+      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
+                                        tank.particles.surface(), tank.list.wide, i, hydrostatic, complete_rows);
+  solver.solve(tank.particles, tank.list, rhs);
+  HydrostaticError e;
+  const double reach = 4.01 * l0;
+  const Vec3 &size = tank.config.tank_size;
+  for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i) {
+    if (!tank.particles.isFluid(i) || tank.particles.surface()[i]) continue;
+    const Vec3 &x = tank.particles.position()[i];
+    const double error = std::abs(tank.particles.pressure()[i] - rho * g * (depth - x.z)) / (rho * g * l0);
+    if (error > e.worst) e.worst = error, e.where = x;
+    if (x.x > reach && x.x < size.x - reach && x.y > reach && x.y < size.y - reach && error > e.interior) e.interior = error, e.interior_where = x;
+  }
+  return e;
+}
+
+/// Gives every surface particle the half layer's Dirichlet pressure, as TimeStepper does:
+/// fluid from its own normal, a wall particle from the fluid particle it mirrors.
+void setHalfLayerPressure(StillTank &tank, const Vec3 &hydrostatic) {
+  auto &p = tank.particles.pressure();
+  const auto &x = tank.particles.position();
+  const auto &kind = tank.particles.kind();
+  const auto &surface = tank.particles.surface();
+  for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i)
+    if (surface[i] && kind[i] == ParticleKind::Fluid)
+      p[i] = halfLayerPressure(hydrostatic, surfaceNormal(tank.ops, x, kind, tank.list.narrow, i, tank.config.tank_size),
+                               tank.config.spacing);
+  for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i)
+    if (surface[i] && kind[i] == ParticleKind::Wall) {
+      const SurfaceState s =
+          classifyWall(tank.ops, x, kind, surface, tank.list.narrow, tank.list.wide, i, tank.config.tank_size);
+      p[i] = s.mirrored >= 0 ? p[static_cast<std::size_t>(s.mirrored)] : 0.0;
+    }
+}
+} // namespace
+
+TEST_CASE("half layer: a surface particle carries the head of the half spacing above it", "[ppe]") {
+  const Vec3 hydrostatic{0, 0, -1000 * 9.81};
+  const double l0 = 0.02;
+  CHECK(halfLayerPressure(hydrostatic, Vec3{0, 0, 1}, l0) == Approx(1000 * 9.81 * 0.01));
+  CHECK(halfLayerPressure(hydrostatic, Vec3{0.6, 0, 0.8}, l0) == Approx(0.8 * 1000 * 9.81 * 0.01));
+  CHECK(halfLayerPressure(hydrostatic, Vec3{1, 0, 0}, l0) == 0.0);  // a vertical face: no head
+  CHECK(halfLayerPressure(hydrostatic, Vec3{0, 0, -1}, l0) == 0.0); // under a sheet: no suction
+}
+
+TEST_CASE("still water: completed rows and the half layer make the PPE exact for hydrostatics", "[ppe]") {
+  // the paper's condition (P = 0 on the surface layer, rows truncated beyond it) is off by a
+  // fraction of rho g l0 (the test above); completing the rows puts the water line at the
+  // surface particles' centres (P = rho g (d - l0/2 - z): off by half a head, everywhere), the
+  // half layer puts it at d
+  const double rho = 1000, g = 9.81;
+  const Vec3 hydrostatic{0, 0, -rho * g};
+  StillTank truncated;
+  const HydrostaticError paper = hydrostaticError(truncated, false);
+  StillTank completed;
+  const HydrostaticError centres = hydrostaticError(completed, true);
+  StillTank half_layer;
+  setHalfLayerPressure(half_layer, hydrostatic);
+  const HydrostaticError water_line = hydrostaticError(half_layer, true);
+  INFO("largest |P - rho g (d - z)| / (rho g l0), away from the side walls and anywhere: truncated rows "
+       << paper.interior << ", " << paper.worst << "; completed " << centres.interior << ", " << centres.worst
+       << "; half layer " << water_line.interior << ", " << water_line.worst << " at (" << water_line.where.x << ", "
+       << water_line.where.y << ", " << water_line.where.z << "); away from the walls at z = " << water_line.interior_where.z);
+  CHECK(paper.interior > 0.3);
+  CHECK(centres.interior == Approx(0.5).margin(0.02));
+  // measured: 0.034 rho g l0 away from the side walls, 0.11 in a vertical edge of the tank (with
+  // the dry wall particles' P = 0 in the rows instead of completed: 0.044 and 0.15)
+  CHECK(water_line.interior < 0.05);
+  CHECK(water_line.worst < 0.15);
+}
+
 TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "[ppe]") {
   // -ppe_amg_stencil narrow changes the preconditioner only: the pressures agree to the solver's
   // tolerance with those of AMG on the matrix itself
@@ -88,7 +180,8 @@ TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "
   std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
   for (std::size_t i = 0; i < rhs.size(); ++i)
     if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
-      rhs[i] = -tank.ops.dummyLaplacian(tank.particles.position(), tank.particles.kind(), tank.list.wide, i, hydrostatic);
+      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
+                                          tank.particles.surface(), tank.list.wide, i, hydrostatic, false);
   auto solveWith = [&](const char *stencil) {
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_amg_stencil", stencil) == 0);
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_ksp_rtol", "1e-10") == 0);
