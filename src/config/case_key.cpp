@@ -329,6 +329,10 @@ void addMps(std::vector<CaseKey> &keys) {
                               "time scale tau of eq. 8's number-density term, the same whatever dt a step takes "
                               "(0: `time.dt`; ARCHITECTURE.md says why)"),
                        [](auto &c) -> auto & { return c.mps.density_time_scale; }));
+  keys.push_back(bound(flag("mps.density_compression_only", false,
+                            "eq. 8's number-density term acts on compression (n* > n0) only: a deficit under the free "
+                            "surface is the kernel's truncation, not an expansion"),
+                       [](auto &c) -> auto & { return c.mps.density_compression_only; }));
   keys.push_back(bound(number("mps.surface_low", "n0", 0.8, between(0, true, 1, false),
                               "below this number density ratio a particle is surface (the paper's)"),
                        [](auto &c) -> auto & { return c.mps.surface_low; }));

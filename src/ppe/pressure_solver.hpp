@@ -33,6 +33,24 @@
 
 namespace mps {
 
+/// The mixed source of eq. (8), consistent for any sequence of steps (ARCHITECTURE.md):
+///   (1 - gamma) rho div(a) - gamma rho / tau^2 (n* - n0) / n0,
+/// with a the rate whose divergence the step removes and tau a fixed time scale; at a constant
+/// dt (a = u*/dt, tau = dt) it is the paper's (1 - gamma) rho/dt div u* - gamma rho/dt^2 (n* - n0)/n0.
+/// With `compression_only` the density term acts where n* > n0 only
+/// (mps.density_compression_only): the deficit of a row under the free surface is the kernel's
+/// truncation, not an expansion, and with negative pressure clamped an expansion cannot be
+/// pulled back by pressure anyway.
+struct MixedSource {
+  double density = 0.0, gamma = 0.0, time_scale = 0.0, n0 = 0.0;
+  bool compression_only = false;
+  double operator()(double rate_divergence, double number_density) const {
+    const double excess = number_density - n0;
+    const double compression = compression_only && excess < 0 ? 0.0 : excess;
+    return (1.0 - gamma) * density * rate_divergence - gamma * density / (time_scale * time_scale) * compression / n0;
+  }
+};
+
 struct PressureSolveReport {
   int iterations = 0;
   double residual_norm = 0.0;

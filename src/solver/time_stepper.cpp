@@ -434,7 +434,8 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &x = m_particles.position();
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
-  const double rho = m_config.density, gamma = m_config.mps.gamma, tau = densityTimeScale();
+  const MixedSource source{m_config.density, m_config.mps.gamma, densityTimeScale(), n0,
+                           m_config.mps.density_compression_only};
   m_pressure.numberRows(m_particles, m_neighbors);
   m_halo.gather(m_particles.ppeRow());
   m_rhs.assign(m_particles.ownedCount(), 0.0);
@@ -445,15 +446,11 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &p = m_particles.pressure();
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
-    // mixed source term of eq. (8), consistent for any sequence of steps (ARCHITECTURE.md):
-    //   (1 - gamma) rho div(a) - gamma rho / tau^2 (n* - n0) / n0,
-    // a = u^n / dt_prev + (u* - u^n) / dt (a = f at walls and dummies), tau fixed; at a constant
-    // dt it is (1 - gamma) rho / dt div u* - gamma rho / dt^2 (n* - n0) / n0, the paper's eq. (8).
-    const double divergence = m_operators.divergence(x, m_source_rate, m_neighbors.narrow, i);
-    // less the known share of eq. (6): dummies (the Neumann extrapolation), surface neighbours
+    // the mixed source of eq. (8) (MixedSource) of the rate a = u^n / dt_prev + (u* - u^n) / dt
+    // (a = f at walls and dummies), less the known share of eq. (6): dummies (the Neumann extrapolation), surface neighbours
     // (the Dirichlet pressure) and, with mps.surface_condition completed or half_layer, the
     // neighbours the row lacks beyond the free surface
-    m_rhs[i] = (1.0 - gamma) * rho * divergence - gamma * rho / (tau * tau) * (n[i] - n0) / n0 -
+    m_rhs[i] = source(m_operators.divergence(x, m_source_rate, m_neighbors.narrow, i), n[i]) -
                m_operators.knownLaplacian(x, p, m_particles.kind(), m_particles.surface(), m_neighbors.wide, i,
                                           m_dummy_gradient[i], complete_rows);
   }

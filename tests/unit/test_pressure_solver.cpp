@@ -136,6 +136,18 @@ void setHalfLayerPressure(StillTank &tank, const Vec3 &hydrostatic) {
 }
 } // namespace
 
+TEST_CASE("the mixed source of eq. 8, and its density term on compression only", "[ppe]") {
+  const double rho = 1000, gamma = 0.01, tau = 1e-3, n0 = 20.0;
+  const MixedSource both{rho, gamma, tau, n0, false}, compression{rho, gamma, tau, n0, true};
+  // (1 - gamma) rho div a - gamma rho / tau^2 (n - n0) / n0
+  CHECK(both(2.0, n0) == Approx(0.99 * 1000 * 2.0));
+  CHECK(both(0.0, 1.01 * n0) == Approx(-0.01 * 1000 / 1e-6 * 0.01));
+  CHECK(both(0.0, 0.97 * n0) == Approx(0.01 * 1000 / 1e-6 * 0.03));
+  CHECK(compression(0.0, 1.01 * n0) == Approx(both(0.0, 1.01 * n0)));
+  CHECK(compression(0.0, 0.97 * n0) == 0.0); // a deficit is no source
+  CHECK(compression(3.0, 0.97 * n0) == Approx(both(3.0, n0)));
+}
+
 TEST_CASE("half layer: a surface particle carries the head of the half spacing above it", "[ppe]") {
   const Vec3 hydrostatic{0, 0, -1000 * 9.81};
   const double l0 = 0.02;
