@@ -8,5 +8,7 @@ time: {end: 1.5, dt: 1.0e-3}
 probes:
   P: [0.0, 0.175, 0.0575]
 output: {dir: out/hydrostatic}
-mps: {re_gradient: 2.1, re_laplacian: 4.01, gamma: 0.01}
+# The paper's scheme (eq. 5, Laplacian at 4.01 l0, P = 0 on the surface particles): the still water of issue 11's per-step timing targets
+# (benchmarks/step_targets.sh), comparable with every timing in docs/performance.md.
+mps: {re_gradient: 2.1, re_laplacian: 4.01, gamma: 0.01, gradient: conservative, surface_condition: particles}
 ppe: {ksp_rtol: 1.0e-8}

@@ -9,8 +9,16 @@
 
 namespace mps::test {
 
+/// The small tank at the paper's Laplacian radius 4.01 l0 (a wall 5 layers deep), which the
+/// tests' operators and the 4.51 l0 halo below are built for.
+inline CaseConfig paperRadiusTank() {
+  CaseConfig c = smallTank(0.01, 0.12);
+  c.mps.re_laplacian = 4.01;
+  return c;
+}
+
 struct Distributed {
-  CaseConfig config = smallTank(0.01, 0.12);
+  CaseConfig config = paperRadiusTank();
   Communicator comm{MPI_COMM_WORLD};
   TankLattice lattice{config};
   CellDecomposition decomposition{lattice.boundsLow(), lattice.boundsHigh(), 4.51 * config.spacing, comm.rank(),

@@ -10,8 +10,15 @@
 using namespace mps;
 
 namespace {
+/// The small tank at the paper's Laplacian radius (the wall 5 layers deep).
+CaseConfig paperRadiusTank() {
+  CaseConfig c = test::smallTank(0.01, 0.1);
+  c.mps.re_laplacian = 4.01;
+  return c;
+}
+
 struct StillTank {
-  CaseConfig config = test::smallTank(0.01, 0.1);
+  CaseConfig config = paperRadiusTank();
   ParticleSet particles = test::tankParticles(config);
   MpsOperators ops{config.spacing, 2.1 * config.spacing, 4.01 * config.spacing};
   NeighborList list;

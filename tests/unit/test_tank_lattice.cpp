@@ -72,6 +72,7 @@ TEST_CASE("sides that are no whole multiple of l0 give their misfit and a note e
 
 TEST_CASE("the wall is deep enough for the widest support radius: 1 + floor(re) layers", "[lattice]") {
   CaseConfig c = test::smallTank(0.01, 0.1);
+  c.mps.re_laplacian = 4.01;
   CHECK(TankLattice(c).layers() == 5); // the paper's re_laplacian 4.01 l0
   int deepest = 0;
   TankLattice(c).forEachParticle([&](const Vec3 &p, ParticleKind, GlobalId) {
