@@ -16,7 +16,8 @@
   check_run.py dtchange --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       still water: the first step's probe against rho g (d - z) within --first-tolerance (default
       4 %), and runs to 0.1 s whose last step is cut to 0.9, 0.7 and 0.5 dt against the uncut run
-      within --tolerance (3 %): the PPE source must not depend on how long a step is.
+      within --tolerance (3 %): the PPE source must not depend on how long a step is; and the first
+      step with mps.surface_condition half_layer (4.01 and 2.1 l0) within 3 %.
   check_run.py energy --exe build/mpslosh --case cases/free_decay_coarse.yaml --out DIR
       runs the case with output.energy_budget to 0.2 s (the tank moving) and checks that the
       budget closes (energy.csv's unbooked_J, E's change less the terms, within 1e-9 of E at
@@ -106,6 +107,19 @@ def check_dt_change(args):
         checks.append(("first step within tolerance of rho g (d - z)", abs(error) <= args.first_tolerance,
                        f"{last['first step'][1]:.1f} Pa against {expected:.1f} Pa: {100 * error:+.2f} % "
                        f"(tolerance {100 * args.first_tolerance:.0f} %)"))
+    # the water line where it is (mps.surface_condition half_layer, with the Laplacian at 4.01 and
+    # at 2.1 l0): the first step within 3 % (measured -1.5 and -0.3 %; the paper's condition +3.6 %)
+    for radius in ("4.01", "2.1"):
+        out = os.path.join(args.out, f"first_step_half_layer_{radius}")
+        result = run(args, [args.case, "-output_dir", out, "-time_end", repr(dt), "-mps_surface_condition",
+                            "half_layer", "-mps_re_laplacian", radius], timeout=600)
+        name = f"first step with the water line at its place (half_layer, {radius} l0)"
+        checks.append((f"{name}: run exits 0", result.returncode == 0, result.stderr[-300:]))
+        if result.returncode == 0:
+            p_first = read_probe(os.path.join(out, "probes.csv"), "P")[1][-1]
+            error = p_first / expected - 1
+            checks.append((f"{name} within 3 % of rho g (d - z)", abs(error) <= 0.03,
+                           f"{p_first:.1f} Pa against {expected:.1f} Pa: {100 * error:+.2f} %"))
     uncut = last.get("uncut, 100 steps")
     for name, (t, p) in last.items():
         if not name.startswith("last step cut") or uncut is None:
