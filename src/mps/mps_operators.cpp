@@ -145,12 +145,16 @@ double MpsOperators::knownLaplacian(const std::vector<Vec3> &x, const std::vecto
   Vec3 moment; // sum_j W r_ij over the row: minus the first moment of the neighbours it lacks
   for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
     const std::size_t j = wide.index[k];
+    const bool dummy = kind[j] == ParticleKind::Dummy;
+    // without the completion only dummies and surface neighbours with a pressure contribute:
+    // the rest of the row costs no distance (the paper's condition's rows are 256 long)
+    if (!complete_row && !dummy && !(surface[j] && p[j] != 0.0)) continue;
     if (complete_row && surface[j] == kDryWall) continue; // completed like the missing neighbours
     const Vec3 rij = x[j] - x[i];
     const double w = m_wl(norm(rij));
     if (w == 0.0) continue;
     moment += w * rij;
-    if (kind[j] == ParticleKind::Dummy)
+    if (dummy)
       lap += w * dot(dummy_gradient, rij);
     else if (surface[j])
       lap += w * p[j];
