@@ -157,3 +157,28 @@ TEST_CASE("the corrected gradient is exact on the regular lattice too", "[gradie
   CHECK(g.y == Approx(0.0).margin(1e-8));
   CHECK(g.z == Approx(700.0).epsilon(1e-10));
 }
+
+TEST_CASE("the corrected gradient leaves out wall particles out of the water", "[gradient]") {
+  // the lattice block's centre c with hydrostatic pressure below and at its level; above it the
+  // block is wall particles out of the water (dry: P = 0, as the solver leaves them). The
+  // corrected forms leave them out as they leave out the space above a free surface, and the
+  // gradient at c is the hydrostatic one; the same particles taken for fluid at P = 0 spoil it
+  const LatticeBlock block(4);
+  const double rho_g = 9810.0, level = block.x[block.c].z + 0.5 * l0; // the water line half a spacing up
+  std::vector<double> p(block.x.size());
+  std::vector<ParticleKind> dry(block.x.size(), ParticleKind::Fluid), as_fluid(block.x.size(), ParticleKind::Fluid);
+  for (std::size_t i = 0; i < block.x.size(); ++i) {
+    const bool above = block.x[i].z > block.x[block.c].z + 0.5 * l0;
+    p[i] = above ? 0.0 : rho_g * (level - block.x[i].z);
+    if (above) dry[i] = ParticleKind::Wall;
+  }
+  const Vec3 hydrostatic{0, 0, -rho_g};
+  for (GradientForm form : {GradientForm::Corrected, GradientForm::CorrectedMinimum}) {
+    const MpsOperators ops(l0, re_g, re_l, form);
+    const Vec3 left_out = ops.pressureGradient(block.x, p, dry, block.list.narrow, block.c, hydrostatic);
+    const Vec3 taken_in = ops.pressureGradient(block.x, p, as_fluid, block.list.narrow, block.c, hydrostatic);
+    INFO("form " << static_cast<int>(form) << ": left out " << left_out.z << ", taken in " << taken_in.z << " Pa/m");
+    CHECK(norm(left_out - hydrostatic) < 1e-8 * rho_g);
+    CHECK(norm(taken_in - hydrostatic) > 0.05 * rho_g);
+  }
+}
