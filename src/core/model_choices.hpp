@@ -22,6 +22,8 @@ enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 ///    centres, where a particle's volume ends: a surface particle carries
 ///    P = max(0, -rho f . n l0 / 2), n its outward normal.
 enum class SurfaceCondition { Particles, Completed, HalfLayer };
+/// Completed and HalfLayer complete the rows of eq. (6) beyond the free surface.
+constexpr bool completesRows(SurfaceCondition c) { return c != SurfaceCondition::Particles; }
 
 /// The neighbour lists' skin beyond the support radii, in l0: collisions move particles by
 /// dt |du|, a few hundredths of l0; a list is rebuilt only after a larger move. It lengthens

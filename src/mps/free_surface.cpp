@@ -57,7 +57,7 @@ SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3>
     const double d2 = norm2(x[j] - image);
     if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0, state.mirrored = static_cast<std::int64_t>(j);
   }
-  if (!found) state.surface = state.dry = true;
+  if (!found) state.surface = true; // dry: mirrored stays -1
   return state;
 }
 

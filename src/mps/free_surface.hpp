@@ -37,10 +37,16 @@ struct FreeSurfaceCriterion {
 struct SurfaceState {
   double number_density = 0.0;
   bool surface = false;
-  /// classifyWall: the fluid particle the wall particle mirrors (local index); -1 when dry
+  /// classifyWall: the fluid particle the wall particle mirrors (local index); -1 when dry (no
+  /// fluid particle within l0 of its image; a dry wall particle is surface too)
   std::int64_t mirrored = -1;
-  bool dry = false; ///< classifyWall: no fluid particle within l0 of the image (then surface too)
 };
+
+/// ParticleSet::surface()'s flag of a wall particle classified by classifyWall: kDryWall, 1
+/// (surface) or 0.
+inline std::uint8_t wallSurfaceFlag(const SurfaceState &s) {
+  return s.mirrored < 0 ? kDryWall : static_cast<std::uint8_t>(s.surface);
+}
 SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
                            const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
                            const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size);

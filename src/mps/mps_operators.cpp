@@ -85,13 +85,13 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
     return kind[j] == ParticleKind::Dummy ? std::max(0.0, p[i] + dot(dummy_gradient, rij)) : p[j];
   };
   const bool corrected = m_gradient_form == GradientForm::Corrected || m_gradient_form == GradientForm::CorrectedMinimum;
-  // A wall or dummy neighbour without pressure stands out of the water (a dry wall particle, or a
-  // dummy above the water line whose extrapolation is clamped at 0): its P = 0 is not the fluid's
-  // pressure there, and in the corrected sums it would read as a pressure higher than the
-  // hydrostatic field continued, next to every wall and doubly in the tank's vertical edges. The
-  // corrected forms leave it out, as they leave out the space beyond a free surface.
-  auto outOfWater = [&](ParticleKind k, double pj) { return k != ParticleKind::Fluid && pj <= 0.0; };
   if (corrected) {
+    // A wall or dummy neighbour without pressure stands out of the water (a dry wall particle, or
+    // a dummy above the water line whose extrapolation is clamped at 0): its P = 0 is not the
+    // fluid's pressure there, and in the corrected sums it would read as a pressure higher than
+    // the hydrostatic field continued, next to every wall and doubly in the tank's vertical
+    // edges. The corrected forms leave it out, as they leave out the space beyond a free surface.
+    auto outOfWater = [&](ParticleKind k, double pj) { return k != ParticleKind::Fluid && pj <= 0.0; };
     // Khayyer & Gotoh (2011): C_i sum_j (P_j - P_i) W r_ij / r^2 with the corrective matrix
     // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set.
     // CorrectedMinimum sums P_j - min(P_i, P_j over the row) instead: every pair repels, as in
@@ -101,9 +101,9 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
         const std::size_t j = narrow.index[k];
         const Vec3 rij = x[j] - x[i];
+        if (norm2(rij) >= m_wg.re * m_wg.re) continue; // rows may reach past re
         const double pj = pressureOf(j, rij);
-        if (outOfWater(kind[j], pj)) continue;
-        if (norm2(rij) < m_wg.re * m_wg.re) base = std::min(base, pj);
+        if (!outOfWater(kind[j], pj)) base = std::min(base, pj);
       }
     Mat3 moment;
     moment.a.fill(0.0);

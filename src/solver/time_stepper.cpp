@@ -35,7 +35,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
   m_dt = largestDt();
   m_previous_dt = m_dt;
   m_energy_budget = config.energy_budget;
-  m_pressure.setCompleteRows(config.mps.surface_condition != SurfaceCondition::Particles);
+  m_pressure.setCompleteRows(completesRows(config.mps.surface_condition));
   createParticles();
 }
 
@@ -424,7 +424,7 @@ void TimeStepper::detectFreeSurface() {
       const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, m_neighbors.wide, i,
                                             m_config.tank_size);
       n[i] = s.number_density;
-      surface[i] = s.dry ? kDryWall : static_cast<std::uint8_t>(s.surface);
+      surface[i] = wallSurfaceFlag(s);
       m_wall_mirror[i] = s.mirrored;
     }
   m_halo.gather(surface);
@@ -442,7 +442,7 @@ PressureSolveReport TimeStepper::solvePressure() {
   updateDummyGradient();
   updateSourceRate();
   setSurfacePressure();
-  const bool complete_rows = m_config.mps.surface_condition != SurfaceCondition::Particles;
+  const bool complete_rows = completesRows(m_config.mps.surface_condition);
   const auto &p = m_particles.pressure();
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
@@ -506,7 +506,7 @@ void TimeStepper::updateSourceRate() {
   //    so a standing divergence proportional to dt gives the same pressure after a change of dt.
   //  - walls and dummies: the body force f at rest, the rate their particles would have if they
   //    were predicted like fluid (u* = dt f). The wall's Neumann condition dP/dn = rho u*.n / dt
-  //    is imposed by the dummies' extrapolation P_d = P_i + rho f . r_id (dummyLaplacian); with
+  //    is imposed by the dummies' extrapolation P_d = P_i + rho f . r_id (knownLaplacian); with
   //    u = 0 at the wall the divergence would add the sink rho f . n a second time.
   const auto &x = m_particles.position();
   const auto &u = m_particles.velocity();

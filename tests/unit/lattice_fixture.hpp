@@ -67,7 +67,7 @@ inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const N
     if (particles.kind()[i] == ParticleKind::Wall) {
       const SurfaceState s =
           classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size);
-      surface[i] = s.dry ? kDryWall : static_cast<std::uint8_t>(s.surface);
+      surface[i] = wallSurfaceFlag(s);
     }
 }
 
