@@ -29,6 +29,17 @@ struct StillTank {
     test::classifyAll(particles, ops, list, config.tank_size);
   }
 };
+
+/// The PPE's right-hand side of still water at rest: the known share of eq. (6) alone
+/// (MpsOperators::knownLaplacian) for the quasi-static gradient `hydrostatic`, no source.
+std::vector<double> knownShareRhs(const StillTank &tank, const Vec3 &hydrostatic, bool complete_rows) {
+  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
+  for (std::size_t i = 0; i < rhs.size(); ++i)
+    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
+      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
+                                        tank.particles.surface(), tank.list.wide, i, hydrostatic, complete_rows);
+  return rhs;
+}
 } // namespace
 
 TEST_CASE("the PPE matrix is symmetric with a positive diagonal", "[ppe]") {
@@ -61,11 +72,7 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   solver.numberRows(tank.particles, tank.list);
   const double rho = 1000, g = 9.81, l0 = tank.config.spacing;
   const Vec3 hydrostatic{0, 0, -rho * g}; // rho f for gravity alone
-  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
-  for (std::size_t i = 0; i < rhs.size(); ++i)
-    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
-      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
-                                          tank.particles.surface(), tank.list.wide, i, hydrostatic, false);
+  const std::vector<double> rhs = knownShareRhs(tank, hydrostatic, false);
   solver.solve(tank.particles, tank.list, rhs);
   // P = 0 is imposed on the top layer, l0/2 below the water line d. The MPS Laplacian
   // (re = 4.01 l0) is truncated below that layer, which shifts the whole profile by a fraction
@@ -104,11 +111,7 @@ HydrostaticError hydrostaticError(StillTank &tank, bool complete_rows) {
   solver.numberRows(tank.particles, tank.list);
   const double rho = 1000, g = 9.81, l0 = tank.config.spacing, depth = 0.1;
   const Vec3 hydrostatic{0, 0, -rho * g};
-  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
-  for (std::size_t i = 0; i < rhs.size(); ++i)
-    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
-      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
-                                        tank.particles.surface(), tank.list.wide, i, hydrostatic, complete_rows);
+  const std::vector<double> rhs = knownShareRhs(tank, hydrostatic, complete_rows);
   solver.solve(tank.particles, tank.list, rhs);
   HydrostaticError e;
   const double reach = 4.01 * l0;
@@ -196,11 +199,7 @@ TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "
   StillTank tank;
   const Communicator comm(PETSC_COMM_WORLD);
   const Vec3 hydrostatic{0, 0, -1000 * 9.81};
-  std::vector<double> rhs(tank.particles.ownedCount(), 0.0);
-  for (std::size_t i = 0; i < rhs.size(); ++i)
-    if (tank.particles.solvesPressure(i) && !tank.particles.surface()[i])
-      rhs[i] = -tank.ops.knownLaplacian(tank.particles.position(), tank.particles.pressure(), tank.particles.kind(),
-                                          tank.particles.surface(), tank.list.wide, i, hydrostatic, false);
+  const std::vector<double> rhs = knownShareRhs(tank, hydrostatic, false);
   auto solveWith = [&](const char *stencil) {
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_amg_stencil", stencil) == 0);
     REQUIRE(PetscOptionsSetValue(nullptr, "-ppe_ksp_rtol", "1e-10") == 0);
