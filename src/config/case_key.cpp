@@ -357,6 +357,9 @@ void addMps(std::vector<CaseKey> &keys) {
                              std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
                                                        GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
+  keys.push_back(bound(number("mps.repulsion_radius", "l0", 0.0, between(0, true, 6, true),
+                              "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient"),
+                       [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
   keys.push_back(boundChoice(
       choice("mps.surface_condition", "particles",
              {{"particles", "P = 0 on the surface particles, rows truncated beyond them (the paper's)"},

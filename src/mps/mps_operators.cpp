@@ -29,8 +29,10 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
 
 } // namespace
 
-MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form)
+MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form,
+                           double re_repulsion)
     : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
+      m_wr{re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient},
       m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
       m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
 
@@ -105,6 +107,13 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
         const double pj = pressureOf(j, rij);
         if (!outOfWater(kind[j], pj)) base = std::min(base, pj);
       }
+    // A repulsion over the whole row makes the lattice unstable to shear: a pair's repulsion has
+    // a transverse part that pushes alternate layers of still water to slide further apart
+    // (docs/validation.md, "Still water's slow instability"). With a shorter repulsion radius
+    // only pairs closer than it repel: sum (P_j - P_i) W r / r^2 + (P_i - min P) sum W_rep r / r^2.
+    const bool split = m_wr.re < m_wg.re;
+    const double repulsion = split ? p[i] - base : 0.0;
+    if (split) base = p[i];
     Mat3 moment;
     moment.a.fill(0.0);
     Vec3 sum;
@@ -117,6 +126,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       if (outOfWater(kind[j], pj)) continue; // missing, as beyond a free surface: C_i renormalises
       const double w = m_wg(std::sqrt(r2)) / r2;
       sum += ((pj - base) * w) * rij;
+      if (split && r2 < m_wr.re * m_wr.re) sum += (repulsion * m_wr(std::sqrt(r2)) / r2) * rij;
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
     }

@@ -182,3 +182,28 @@ TEST_CASE("the corrected gradient leaves out wall particles out of the water", "
     CHECK(norm(taken_in - hydrostatic) > 0.05 * rho_g);
   }
 }
+
+TEST_CASE("a repulsion within l0 does not push a sheared lattice's layers further apart", "[gradient]") {
+  // alternate horizontal layers of the lattice block slid by +-0.05 l0 along x, in hydrostatic
+  // pressure (linear: the exact part of the corrected gradient gives rho g whatever the positions).
+  // With Khayyer & Gotoh's repulsive part over the whole row, the layers above and below push
+  // the centre further along its slide (the shear instability of still water); with the
+  // repulsion only within l0, no pair of the slid lattice is that close and the gradient is exact
+  const LatticeBlock block(4);
+  std::vector<Vec3> x = block.x;
+  auto layer = [&](const Vec3 &r) { return static_cast<long>(std::lround((r.z - block.x[block.c].z) / l0)); };
+  for (Vec3 &r : x) r.x += (layer(r) % 2 == 0 ? 0.05 : -0.05) * l0;
+  const NeighborList list = test::neighborsOf(x, re_l, re_g);
+  const double rho_g = 9810.0;
+  std::vector<double> p(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) p[i] = rho_g * (1.0 - x[i].z);
+  const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
+  const Vec3 hydrostatic{0, 0, -rho_g};
+  const Vec3 whole_row = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum)
+                             .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+  const Vec3 within_l0 = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, l0)
+                             .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+  INFO("x component: whole row " << whole_row.x << ", within l0 " << within_l0.x << " Pa/m");
+  CHECK(-whole_row.x > 0.01 * rho_g); // the acceleration -grad P / rho points along the centre's slide (+x)
+  CHECK(norm(within_l0 - hydrostatic) < 1e-8 * rho_g);
+}
