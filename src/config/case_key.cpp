@@ -358,7 +358,8 @@ void addMps(std::vector<CaseKey> &keys) {
                                                        GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
   keys.push_back(bound(number("mps.repulsion_radius", "l0", 0.0, between(0, true, 6, true),
-                              "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient"),
+                              "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient; 1 keeps "
+                              "still water still but lets moving flows cluster (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
   keys.push_back(boundChoice(
       choice("mps.surface_condition", "particles",
