@@ -361,6 +361,12 @@ void addMps(std::vector<CaseKey> &keys) {
                               "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient; 1 keeps "
                               "still water still but lets moving flows cluster (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
+  keys.push_back(boundChoice(choice("mps.repulsion_shape", "kernel",
+                                    {{"kernel", "eq. 3's W (Khayyer & Gotoh): a still lattice unstable to shear"},
+                                     {"wendland", "a Wendland C2 gradient's force r (1 - r/re)^3: a still lattice stable"}},
+                                    "corrected_minimum: pair weight of the repulsive part (P_i - min P)"),
+                             std::vector<RepulsionShape>{RepulsionShape::Kernel, RepulsionShape::Wendland},
+                             [](auto &c) -> auto & { return c.mps.repulsion_shape; }));
   keys.push_back(boundChoice(
       choice("mps.surface_condition", "particles",
              {{"particles", "P = 0 on the surface particles, rows truncated beyond them (the paper's)"},

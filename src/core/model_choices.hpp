@@ -11,6 +11,14 @@ namespace mps {
 /// corrective matrix with Koshizuka's P_j - min(P), repulsive like eq. (5) (CorrectedMinimum).
 enum class GradientForm { Conservative, Minimum, Corrected, CorrectedMinimum };
 
+/// The pair weight of CorrectedMinimum's repulsive part, (P_i - min P) C_i sum_j w(r) r_ij / r^2:
+///  - Kernel: eq. (3)'s W, Khayyer & Gotoh's form. Its pair force w / r makes a still cubic
+///    lattice unstable to shear (docs/validation.md, "Still water's slow instability").
+///  - Wendland: w = a r^2 (1 - r/re)^3, the pair force r (1 - r/re)^3 of a Wendland C2 kernel's
+///    gradient, under which the lattice is stable (a is set so that the lattice sums of w and of
+///    eq. (3)'s W at the gradient's radius agree).
+enum class RepulsionShape { Kernel, Wendland };
+
 /// Where the free surface's P = 0 of eq. (8) holds (ARCHITECTURE.md, "The free-surface condition"):
 ///  - Particles: on the surface particles themselves, whose PPE neighbours beyond the surface are
 ///    missing from the rows (the paper's). In still water the first step then reads rho g (d - z)

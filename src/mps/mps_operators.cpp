@@ -26,13 +26,32 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
   return true;
 }
 
+/// The repulsive weight of radius re_repulsion (re_gradient where 0 or larger); the Wendland
+/// shape's scale makes its sum over the lattice that of eq. (3)'s W at re_gradient.
+RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double re_repulsion, RepulsionShape shape) {
+  RepulsionWeight w{shape, re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient, 1.0};
+  if (shape == RepulsionShape::Kernel) return w;
+  const KernelWeight wg{re_gradient};
+  const int reach = static_cast<int>(std::ceil(re_gradient / spacing)) + 1;
+  double kernel_sum = 0.0, shape_sum = 0.0;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -reach; k <= reach; ++k) {
+        const double r = spacing * std::sqrt(static_cast<double>(i * i + j * j + k * k));
+        if (r == 0.0) continue;
+        kernel_sum += wg(r);
+        shape_sum += w(r);
+      }
+  if (shape_sum > 0) w.scale = kernel_sum / shape_sum;
+  return w;
+}
 
 } // namespace
 
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form,
-                           double re_repulsion)
+                           double re_repulsion, RepulsionShape repulsion_shape)
     : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
-      m_wr{re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient},
+      m_wr(makeRepulsionWeight(spacing, re_gradient, re_repulsion, repulsion_shape)),
       m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
       m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
 
@@ -109,9 +128,10 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       }
     // A repulsion over the whole row makes the lattice unstable to shear: a pair's repulsion has
     // a transverse part that pushes alternate layers of still water to slide further apart
-    // (docs/validation.md, "Still water's slow instability"). With a shorter repulsion radius
-    // only pairs closer than it repel: sum (P_j - P_i) W r / r^2 + (P_i - min P) sum W_rep r / r^2.
-    const bool split = m_wr.re < m_wg.re;
+    // (docs/validation.md, "Still water's slow instability"). The split form sums
+    // (P_j - P_i) W r / r^2 + (P_i - min P) w_rep r / r^2, with w_rep of a shorter radius (only
+    // pairs closer than it repel) or of the Wendland shape (a lattice stable to shear).
+    const bool split = m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel;
     const double repulsion = split ? p[i] - base : 0.0;
     if (split) base = p[i];
     Mat3 moment;

@@ -32,13 +32,14 @@ public:
   /// \param re_repulsion radius (m) of CorrectedMinimum's repulsive part; 0 or re_gradient: the
   ///        whole row (Khayyer & Gotoh's form)
   MpsOperators(double spacing, double re_gradient, double re_laplacian,
-               GradientForm gradient_form = GradientForm::Conservative, double re_repulsion = 0.0);
+               GradientForm gradient_form = GradientForm::Conservative, double re_repulsion = 0.0,
+               RepulsionShape repulsion_shape = RepulsionShape::Kernel);
 
   const ReferenceDensity &reference() const { return m_reference; }
   double spacing() const { return m_spacing; }
   const KernelWeight &gradientWeight() const { return m_wg; }
   const KernelWeight &laplacianWeight() const { return m_wl; }
-  const KernelWeight &repulsionWeight() const { return m_wr; }
+  const RepulsionWeight &repulsionWeight() const { return m_wr; }
 
   /// <n>_i = sum_j W(|r_j - r_i|), eq. (4), over the narrow row.
   double numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const;
@@ -72,7 +73,8 @@ public:
   /// Gotoh's (2011) C_i sum_j (P_j - P_i) W r_ij / r^2 with C_i = (sum_j W r_ij (x) r_ij / r^2)^-1,
   /// exact for a linear field on any particle set (eq. 5's D/n0 where C_i is singular);
   /// CorrectedMinimum: C_i [sum_j (P_j - P_i) W r / r^2 + (P_i - min P) sum_j W_rep r / r^2],
-  /// the repulsive part with the kernel of radius re_repulsion (the whole row by default). Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
+  /// the repulsive part with the weight of radius re_repulsion and shape repulsion_shape (by
+  /// default eq. (3)'s W over the whole row). Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
   /// particle i along the expected pressure gradient, P_j = P_i + G_i . (r_j - r_i), with
   /// G_i = rho f_i (f_i the body force per unit mass): the quasi-static balance grad P = rho f,
   /// and never below zero (a dummy above the free surface carries no suction).
@@ -104,7 +106,7 @@ private:
   double m_spacing;
   GradientForm m_gradient_form;
   KernelWeight m_wg, m_wl;
-  KernelWeight m_wr; ///< CorrectedMinimum's repulsive part; m_wr.re == m_wg.re: the whole row
+  RepulsionWeight m_wr; ///< CorrectedMinimum's repulsive part; eq. (3)'s W at m_wg.re: Khayyer & Gotoh's
   ReferenceDensity m_reference;
   double m_laplacian_scale;
 };

@@ -183,12 +183,13 @@ TEST_CASE("the corrected gradient leaves out wall particles out of the water", "
   }
 }
 
-TEST_CASE("a repulsion within l0 does not push a sheared lattice's layers further apart", "[gradient]") {
+TEST_CASE("a repulsion within l0 or of the Wendland shape does not push a sheared lattice's layers apart", "[gradient]") {
   // alternate horizontal layers of the lattice block slid by +-0.05 l0 along x, in hydrostatic
   // pressure (linear: the exact part of the corrected gradient gives rho g whatever the positions).
   // With Khayyer & Gotoh's repulsive part over the whole row, the layers above and below push
   // the centre further along its slide (the shear instability of still water); with the
-  // repulsion only within l0, no pair of the slid lattice is that close and the gradient is exact
+  // repulsion only within l0, no pair of the slid lattice is that close and the gradient is exact;
+  // with the Wendland shape's pair forces r (1 - r/re)^3 the centre is pushed back
   const LatticeBlock block(4);
   std::vector<Vec3> x = block.x;
   auto layer = [&](const Vec3 &r) { return static_cast<long>(std::lround((r.z - block.x[block.c].z) / l0)); };
@@ -203,7 +204,12 @@ TEST_CASE("a repulsion within l0 does not push a sheared lattice's layers furthe
                              .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
   const Vec3 within_l0 = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, l0)
                              .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
-  INFO("x component: whole row " << whole_row.x << ", within l0 " << within_l0.x << " Pa/m");
+  const Vec3 wendland = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, 0.0, RepulsionShape::Wendland)
+                            .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+  INFO("x component: whole row " << whole_row.x << ", within l0 " << within_l0.x << ", Wendland " << wendland.x
+                                 << " Pa/m");
   CHECK(-whole_row.x > 0.01 * rho_g); // the acceleration -grad P / rho points along the centre's slide (+x)
   CHECK(norm(within_l0 - hydrostatic) < 1e-8 * rho_g);
+  CHECK(-wendland.x < 0.0); // the Wendland shape's pair forces push the centre back
+  CHECK(std::abs(wendland.z + rho_g) < 1e-8 * rho_g);
 }
