@@ -357,7 +357,7 @@ void addMps(std::vector<CaseKey> &keys) {
                              std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
                                                        GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
-  keys.push_back(bound(number("mps.repulsion_radius", "l0", 0.0, between(0, true, 6, true),
+  keys.push_back(bound(number("mps.repulsion_radius", "l0", 0.0, between(0, false, 6, false),
                               "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient; 1 keeps "
                               "still water still but lets moving flows cluster (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
