@@ -68,6 +68,7 @@ struct MpsParameters {
   GradientForm gradient_form = GradientForm::Conservative;
   double repulsion_radius = 0.0; ///< l0; corrected_minimum's repulsive part within it (0: re_gradient)
   RepulsionShape repulsion_shape = RepulsionShape::Kernel; ///< corrected_minimum's repulsive pair weight
+  double repulsion_strength = 1.0; ///< factor on corrected_minimum's repulsive part
   SurfaceCondition surface_condition = SurfaceCondition::Particles; ///< where the free surface's P = 0 holds
   double collision_distance = 0.0; ///< l0; collision model (Lee et al. 2011); 0 = off
   double collision_restitution = 0.0;

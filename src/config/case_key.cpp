@@ -361,6 +361,9 @@ void addMps(std::vector<CaseKey> &keys) {
                               "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient; 1 keeps "
                               "still water still but lets moving flows cluster (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
+  keys.push_back(bound(number("mps.repulsion_strength", "-", 1.0, between(0, true, 20, false),
+                              "corrected_minimum: factor on the repulsive part (P_i - min P)"),
+                       [](auto &c) -> auto & { return c.mps.repulsion_strength; }));
   keys.push_back(boundChoice(choice("mps.repulsion_shape", "kernel",
                                     {{"kernel", "eq. 3's W (Khayyer & Gotoh): a still lattice unstable to shear"},
                                      {"wendland", "a Wendland C2 gradient's force r (1 - r/re)^3: a still lattice stable"}},

@@ -17,11 +17,11 @@ struct KernelWeight {
 struct RepulsionWeight {
   RepulsionShape shape = RepulsionShape::Kernel;
   double re = 0.0;    ///< support radius (m)
-  double scale = 1.0; ///< a of the Wendland shape
+  double scale = 1.0; ///< a factor on the weight (with the Wendland shape: a times mps.repulsion_scale)
 
   double operator()(double r) const {
     if (!(r < re)) return 0.0;
-    if (shape == RepulsionShape::Kernel) return re / (0.85 * r + 0.15 * re) - 1.0;
+    if (shape == RepulsionShape::Kernel) return scale * (re / (0.85 * r + 0.15 * re) - 1.0);
     const double q = 1.0 - r / re;
     return scale * r * r * q * q * q;
   }

@@ -26,11 +26,13 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
   return true;
 }
 
-/// The repulsive weight of radius re_repulsion (re_gradient where 0 or larger); the Wendland
-/// shape's scale makes its sum over the lattice that of eq. (3)'s W at re_gradient.
-RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double re_repulsion, RepulsionShape shape) {
-  RepulsionWeight w{shape, re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient, 1.0};
+/// The repulsive weight of radius re_repulsion (re_gradient where 0 or larger), times strength;
+/// the Wendland shape's scale makes its sum over the lattice that of eq. (3)'s W at re_gradient.
+RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double re_repulsion, RepulsionShape shape,
+                                    double strength) {
+  RepulsionWeight w{shape, re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient, strength};
   if (shape == RepulsionShape::Kernel) return w;
+  w.scale = 1.0;
   const KernelWeight wg{re_gradient};
   const int reach = static_cast<int>(std::ceil(re_gradient / spacing)) + 1;
   double kernel_sum = 0.0, shape_sum = 0.0;
@@ -42,16 +44,16 @@ RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double r
         kernel_sum += wg(r);
         shape_sum += w(r);
       }
-  if (shape_sum > 0) w.scale = kernel_sum / shape_sum;
+  w.scale = shape_sum > 0 ? strength * kernel_sum / shape_sum : strength;
   return w;
 }
 
 } // namespace
 
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form,
-                           double re_repulsion, RepulsionShape repulsion_shape)
+                           double re_repulsion, RepulsionShape repulsion_shape, double repulsion_strength)
     : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
-      m_wr(makeRepulsionWeight(spacing, re_gradient, re_repulsion, repulsion_shape)),
+      m_wr(makeRepulsionWeight(spacing, re_gradient, re_repulsion, repulsion_shape, repulsion_strength)),
       m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
       m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
 
@@ -131,7 +133,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
     // (docs/validation.md, "Still water's slow instability"). The split form sums
     // (P_j - P_i) W r / r^2 + (P_i - min P) w_rep r / r^2, with w_rep of a shorter radius (only
     // pairs closer than it repel) or of the Wendland shape (a lattice stable to shear).
-    const bool split = m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel;
+    const bool split = m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel || m_wr.scale != 1.0;
     const double repulsion = split ? p[i] - base : 0.0;
     if (split) base = p[i];
     Mat3 moment;

@@ -33,7 +33,7 @@ public:
   ///        whole row (Khayyer & Gotoh's form)
   MpsOperators(double spacing, double re_gradient, double re_laplacian,
                GradientForm gradient_form = GradientForm::Conservative, double re_repulsion = 0.0,
-               RepulsionShape repulsion_shape = RepulsionShape::Kernel);
+               RepulsionShape repulsion_shape = RepulsionShape::Kernel, double repulsion_strength = 1.0);
 
   const ReferenceDensity &reference() const { return m_reference; }
   double spacing() const { return m_spacing; }
@@ -73,8 +73,8 @@ public:
   /// Gotoh's (2011) C_i sum_j (P_j - P_i) W r_ij / r^2 with C_i = (sum_j W r_ij (x) r_ij / r^2)^-1,
   /// exact for a linear field on any particle set (eq. 5's D/n0 where C_i is singular);
   /// CorrectedMinimum: C_i [sum_j (P_j - P_i) W r / r^2 + (P_i - min P) sum_j W_rep r / r^2],
-  /// the repulsive part with the weight of radius re_repulsion and shape repulsion_shape (by
-  /// default eq. (3)'s W over the whole row). Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
+  /// the repulsive part with the weight of radius re_repulsion and shape repulsion_shape, times
+  /// repulsion_strength (by default eq. (3)'s W over the whole row). Dummy neighbours are no PPE unknowns; they enter with the pressure extrapolated from
   /// particle i along the expected pressure gradient, P_j = P_i + G_i . (r_j - r_i), with
   /// G_i = rho f_i (f_i the body force per unit mass): the quasi-static balance grad P = rho f,
   /// and never below zero (a dummy above the free surface carries no suction).

@@ -23,7 +23,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
     : m_config(config), m_comm(comm), m_lattice(config), m_motion(config.motion, config.gravity),
       m_operators(config.spacing, config.mps.re_gradient * config.spacing, config.mps.re_laplacian * config.spacing,
                   config.mps.gradient_form, config.mps.repulsion_radius * config.spacing,
-                  config.mps.repulsion_shape),
+                  config.mps.repulsion_shape, config.mps.repulsion_strength),
       m_surface{config.mps.surface_low, config.mps.surface_high, config.mps.surface_asymmetry},
       m_collision{config.mps.collision_distance * config.spacing, config.mps.collision_restitution},
       m_shifting{config.mps.shifting, kMaxShift * config.spacing},
