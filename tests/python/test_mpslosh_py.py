@@ -298,6 +298,20 @@ def test_start_from_rest_adds_the_free_modes():
     assert abs(eta_rest) < 1e-2 * abs(eta_steady), (eta_rest, eta_steady)
 
 
+# ---------------------------------------------------------------- lattice stability
+
+def test_lattice_stability_of_pair_repulsions():
+    import lattice_stability as lattice
+    # nearest neighbours only, f = 1: the layers above and below push with f/r each, 2 in all
+    push, shells = lattice.layer_shear_push(lambda r: 1.0 if r < 1.01 else 0.0, 1.01)
+    assert abs(push - 2.0) < 1e-9 and list(shells) == [(0, 0, 1)], (push, shells)
+    # eq. 3's kernel at 2.1 l0 is unstable, the Wendland C2 gradient's force stable, k = 0 neutral
+    eq3, _ = lattice.smallest_eigenvalue(lattice.eq3_kernel(2.1), 2.1, samples=5)
+    wendland, where = lattice.smallest_eigenvalue(lattice.power_shape(2.1, 1, 3), 2.1, samples=5)
+    assert eq3 < -1.0, eq3
+    assert abs(wendland) < 1e-12 and not where.any(), (wendland, where)
+
+
 # ---------------------------------------------------------------- plots
 
 def test_plots_write_png_files():
