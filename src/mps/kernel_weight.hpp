@@ -17,7 +17,7 @@ struct KernelWeight {
 struct RepulsionWeight {
   RepulsionShape shape = RepulsionShape::Kernel;
   double re = 0.0;    ///< support radius (m)
-  double scale = 1.0; ///< a factor on the weight (with the Wendland shape: a times mps.repulsion_scale)
+  double scale = 1.0; ///< a factor on the weight (with the Wendland shape: a times mps.repulsion_strength)
 
   double operator()(double r) const {
     if (!(r < re)) return 0.0;

@@ -30,9 +30,9 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
 /// the Wendland shape's scale makes its sum over the lattice that of eq. (3)'s W at re_gradient.
 RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double re_repulsion, RepulsionShape shape,
                                     double strength) {
-  RepulsionWeight w{shape, re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient, strength};
-  if (shape == RepulsionShape::Kernel) return w;
-  w.scale = 1.0;
+  const double re = re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient;
+  if (shape == RepulsionShape::Kernel) return RepulsionWeight{shape, re, strength};
+  const RepulsionWeight unscaled{shape, re, 1.0};
   const KernelWeight wg{re_gradient};
   const int reach = static_cast<int>(std::ceil(re_gradient / spacing)) + 1;
   double kernel_sum = 0.0, shape_sum = 0.0;
@@ -42,10 +42,9 @@ RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double r
         const double r = spacing * std::sqrt(static_cast<double>(i * i + j * j + k * k));
         if (r == 0.0) continue;
         kernel_sum += wg(r);
-        shape_sum += w(r);
+        shape_sum += unscaled(r);
       }
-  w.scale = shape_sum > 0 ? strength * kernel_sum / shape_sum : strength;
-  return w;
+  return RepulsionWeight{shape, re, shape_sum > 0 ? strength * kernel_sum / shape_sum : strength};
 }
 
 } // namespace

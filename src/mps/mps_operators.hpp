@@ -31,6 +31,8 @@ public:
   /// \param re_gradient, re_laplacian support radii in metres
   /// \param re_repulsion radius (m) of CorrectedMinimum's repulsive part; 0 or re_gradient: the
   ///        whole row (Khayyer & Gotoh's form)
+  /// \param repulsion_shape, repulsion_strength that part's pair weight and a factor on it
+  ///        (RepulsionShape in core/model_choices.hpp)
   MpsOperators(double spacing, double re_gradient, double re_laplacian,
                GradientForm gradient_form = GradientForm::Conservative, double re_repulsion = 0.0,
                RepulsionShape repulsion_shape = RepulsionShape::Kernel, double repulsion_strength = 1.0);
@@ -39,7 +41,6 @@ public:
   double spacing() const { return m_spacing; }
   const KernelWeight &gradientWeight() const { return m_wg; }
   const KernelWeight &laplacianWeight() const { return m_wl; }
-  const RepulsionWeight &repulsionWeight() const { return m_wr; }
 
   /// <n>_i = sum_j W(|r_j - r_i|), eq. (4), over the narrow row.
   double numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const;
