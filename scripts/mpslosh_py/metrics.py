@@ -189,3 +189,21 @@ def fit_harmonics(t, y, omegas):
         a, b = coef[1 + 2 * k], coef[2 + 2 * k]
         out[f"omega_{w:.4f}"] = {"amplitude": float(math.hypot(a, b)), "phase_deg": float(math.degrees(math.atan2(b, a)))}
     return out
+
+
+# ---------------------------------------------------------------- still water
+
+def step_alternation_rms(y):
+    """RMS of y_n - (y_{n-1} + y_{n+1}) / 2 over a series sampled every step: 0 for a straight
+    line, 2 |a| for a pure step-to-step alternation a (-1)^n."""
+    y = np.asarray(y, dtype=float)
+    if len(y) < 3:
+        return float("nan")
+    return float(np.sqrt(np.mean((y[1:-1] - 0.5 * (y[:-2] + y[2:])) ** 2)))
+
+
+def rms_speed(kinetic_energy, mass):
+    """The RMS speed of a set of particles of total mass `mass` from their kinetic energy,
+    sqrt(2 KE / M)."""
+    return np.sqrt(2.0 * np.asarray(kinetic_energy, dtype=float) / mass)
+

@@ -298,6 +298,33 @@ def test_start_from_rest_adds_the_free_modes():
     assert abs(eta_rest) < 1e-2 * abs(eta_steady), (eta_rest, eta_steady)
 
 
+# ---------------------------------------------------------------- still water
+
+def test_step_alternation_and_rms_speed():
+    n = np.arange(50)
+    assert metrics.step_alternation_rms(3.0 + 0.5 * n) < 1e-12  # a straight line does not alternate
+    assert abs(metrics.step_alternation_rms(7.0 * (-1.0) ** n) - 14.0) < 1e-12  # 2 |a|
+    assert abs(metrics.rms_speed(0.5 * 70.0 * 0.02 ** 2, 70.0) - 0.02) < 1e-15  # KE = M v^2 / 2
+
+
+def test_still_water_figures_of_a_run():
+    import still_water
+    # hydrostatics at the probe: 1000 * 9.81 * (0.25 - 0.05) = 1962 Pa; the run reads it 1 % high
+    # with a +-10 Pa alternation over 1-2 s, and the fluid (70 kg) moves at 0.01 m/s
+    t = np.round(np.arange(1, 2001) * 1e-3, 6)
+    p = 1.01 * 1962.0 + 10.0 * (-1.0) ** np.arange(len(t))
+    probes_csv("run_sw", list(t), {"P": list(p)})
+    write("run_sw/summary.json", '{"fluid_particles": 4480, "spacing": 0.025}')
+    write("run_sw/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
+          "  density: 1000\nprobes:\n  P: [0, 0.175, 0.05]\n")
+    kinetic = 0.5 * 4480 * 1000 * 0.025 ** 3 * 0.01 ** 2
+    write("run_sw/energy.csv", "time,kinetic_J\n" + "".join(f"{x},{kinetic}\n" for x in t))
+    f = still_water.still_water(os.path.join(TMP, "run_sw"), 1.0, 2.0, "P")
+    assert abs(f["mean"] - 0.01) < 1e-6, f
+    assert abs(f["alternation_pa"] - 20.0) < 1e-6, f
+    assert abs(f["speed_mean"] - 0.01) < 1e-12 and abs(f["speed_share"] - 0.01 / np.sqrt(9.81 * 0.25)) < 1e-12, f
+
+
 # ---------------------------------------------------------------- lattice stability
 
 def test_lattice_stability_of_pair_repulsions():
