@@ -27,24 +27,13 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
 }
 
 /// The repulsive weight of radius re_repulsion (re_gradient where 0 or larger), times strength;
-/// the Wendland shape's scale makes its sum over the lattice that of eq. (3)'s W at re_gradient.
-RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double re_repulsion, RepulsionShape shape,
-                                    double strength) {
+/// the Wendland shape's scale makes its lattice sum n0, that of eq. (3)'s W at re_gradient.
+RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double n0, double re_repulsion,
+                                    RepulsionShape shape, double strength) {
   const double re = re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient;
   if (shape == RepulsionShape::Kernel) return RepulsionWeight{shape, re, strength};
-  const RepulsionWeight unscaled{shape, re, 1.0};
-  const KernelWeight wg{re_gradient};
-  const int reach = static_cast<int>(std::ceil(re_gradient / spacing)) + 1;
-  double kernel_sum = 0.0, shape_sum = 0.0;
-  for (int i = -reach; i <= reach; ++i)
-    for (int j = -reach; j <= reach; ++j)
-      for (int k = -reach; k <= reach; ++k) {
-        const double r = spacing * std::sqrt(static_cast<double>(i * i + j * j + k * k));
-        if (r == 0.0) continue;
-        kernel_sum += wg(r);
-        shape_sum += unscaled(r);
-      }
-  return RepulsionWeight{shape, re, shape_sum > 0 ? strength * kernel_sum / shape_sum : strength};
+  const double shape_sum = latticeSum(spacing, re, RepulsionWeight{shape, re, 1.0});
+  return RepulsionWeight{shape, re, shape_sum > 0 ? strength * n0 / shape_sum : strength};
 }
 
 } // namespace
@@ -52,8 +41,9 @@ RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double r
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form,
                            double re_repulsion, RepulsionShape repulsion_shape, double repulsion_strength)
     : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
-      m_wr(makeRepulsionWeight(spacing, re_gradient, re_repulsion, repulsion_shape, repulsion_strength)),
       m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
+      m_wr(makeRepulsionWeight(spacing, re_gradient, m_reference.n0_gradient, re_repulsion, repulsion_shape,
+                               repulsion_strength)),
       m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)) {}
 
 double MpsOperators::numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
@@ -132,7 +122,8 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
     // (docs/validation.md, "Still water's slow instability"). The split form sums
     // (P_j - P_i) W r / r^2 + (P_i - min P) w_rep r / r^2, with w_rep of a shorter radius (only
     // pairs closer than it repel) or of the Wendland shape (a lattice stable to shear).
-    const bool split = m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel || m_wr.scale != 1.0;
+    const bool split = m_gradient_form == GradientForm::CorrectedMinimum &&
+                       (m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel || m_wr.scale != 1.0);
     const double repulsion = split ? p[i] - base : 0.0;
     if (split) base = p[i];
     Mat3 moment;
@@ -145,9 +136,10 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       if (r2 <= 0 || r2 >= m_wg.re * m_wg.re) continue;
       const double pj = pressureOf(j, rij);
       if (outOfWater(kind[j], pj)) continue; // missing, as beyond a free surface: C_i renormalises
-      const double w = m_wg(std::sqrt(r2)) / r2;
+      const double r = std::sqrt(r2);
+      const double w = m_wg(r) / r2;
       sum += ((pj - base) * w) * rij;
-      if (split && r2 < m_wr.re * m_wr.re) sum += (repulsion * m_wr(std::sqrt(r2)) / r2) * rij;
+      if (split) sum += (repulsion * m_wr(r) / r2) * rij; // m_wr(r) = 0 beyond its radius
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
     }

@@ -107,8 +107,8 @@ private:
   double m_spacing;
   GradientForm m_gradient_form;
   KernelWeight m_wg, m_wl;
-  RepulsionWeight m_wr; ///< CorrectedMinimum's repulsive part; eq. (3)'s W at m_wg.re: Khayyer & Gotoh's
   ReferenceDensity m_reference;
+  RepulsionWeight m_wr; ///< CorrectedMinimum's repulsive part; eq. (3)'s W at m_wg.re: Khayyer & Gotoh's
   double m_laplacian_scale;
 };
 

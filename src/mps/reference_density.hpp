@@ -4,7 +4,23 @@
 //   n0 for number density, gradient and divergence (re_gradient), eq. (4);
 //   n0 and lambda for the Laplacian (re_laplacian), eqs. (6)-(7);
 //   |F|0, the asymmetry |F| (eq. 10) of a particle on a flat free surface of that lattice.
+#include "core/vec3.hpp"
+
+#include <cmath>
+
 namespace mps {
+
+/// sum_j w(|r_j - r_i|) over the cubic lattice of spacing l0 (m) around one point, for a weight
+/// w(r) that vanishes at and beyond `radius` (m).
+template <class Weight> double latticeSum(double spacing, double radius, const Weight &w) {
+  const int reach = static_cast<int>(std::ceil(radius / spacing)) + 1;
+  double sum = 0.0;
+  for (int i = -reach; i <= reach; ++i)
+    for (int j = -reach; j <= reach; ++j)
+      for (int k = -reach; k <= reach; ++k)
+        if (i != 0 || j != 0 || k != 0) sum += w(norm(Vec3{i * spacing, j * spacing, k * spacing}));
+  return sum;
+}
 
 struct ReferenceDensity {
   double n0_gradient = 0.0;
