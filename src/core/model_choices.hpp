@@ -29,6 +29,8 @@ enum class RepulsionShape { Kernel, Wendland };
 ///  - HalfLayer: Completed, with the water line half a spacing beyond the surface particles'
 ///    centres, where a particle's volume ends: a surface particle carries
 ///    P = max(0, -rho f . n l0 / 2), n its outward normal.
+///  With either completion a wall particle at the water line is completed too, not held at a
+///  Dirichlet value (wallSurfaceFlag in mps/free_surface.hpp).
 enum class SurfaceCondition { Particles, Completed, HalfLayer };
 /// Completed and HalfLayer complete the rows of eq. (6) beyond the free surface.
 constexpr bool completesRows(SurfaceCondition c) { return c != SurfaceCondition::Particles; }

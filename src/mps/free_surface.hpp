@@ -43,9 +43,18 @@ struct SurfaceState {
 };
 
 /// ParticleSet::surface()'s flag of a wall particle classified by classifyWall: kDryWall, 1
-/// (surface) or 0.
-inline std::uint8_t wallSurfaceFlag(const SurfaceState &s) {
-  return s.mirrored < 0 ? kDryWall : static_cast<std::uint8_t>(s.surface);
+/// (surface: a Dirichlet pressure) or 0. kDryWall where no fluid particle is at its image, and,
+/// when the rows are completed beyond the free surface (`complete_rows`: mps.surface_condition
+/// completed or half_layer), also where that particle is a surface one: a wall particle at the
+/// water line is then completed like the space beyond the surface, with each row's own
+/// quasi-static P_i + rho f . r_ij, which moves continuously with the particles. Held at its
+/// image's pressure instead, it took a value that jumps whenever the nearest particle to its image
+/// changes (a surface particle one spacing below sits at exactly l0 from the image of the dry
+/// wall particle above), and still water grew restless from the top of the tank's vertical edges
+/// (docs/validation.md, "The water line at the wall (stop 21)").
+inline std::uint8_t wallSurfaceFlag(const SurfaceState &s, bool complete_rows) {
+  if (s.mirrored < 0 || (complete_rows && s.surface)) return kDryWall;
+  return static_cast<std::uint8_t>(s.surface);
 }
 SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
                            const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,

@@ -98,11 +98,17 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
   };
   const bool corrected = m_gradient_form == GradientForm::Corrected || m_gradient_form == GradientForm::CorrectedMinimum;
   if (corrected) {
-    // A wall or dummy neighbour without pressure stands out of the water (a dry wall particle, or
-    // a dummy above the water line whose extrapolation is clamped at 0): its P = 0 is not the
-    // fluid's pressure there, and in the corrected sums it would read as a pressure higher than
-    // the hydrostatic field continued, next to every wall and doubly in the tank's vertical
-    // edges. The corrected forms leave it out, as they leave out the space beyond a free surface.
+    // A wall particle without a pressure of its own (P = 0: dry, or at the water line where the
+    // rows are completed, wallSurfaceFlag) is read as the dummies are, at the row's quasi-static
+    // P_i + rho f . r_ij clamped at 0: the pressure the completed PPE rows give it. A neighbour
+    // whose reading is still 0 stands out of the water: its P = 0 is not the fluid's pressure
+    // there, and in the corrected sums it would read as a pressure higher than the hydrostatic
+    // field continued, next to every wall and doubly in the tank's vertical edges. The corrected
+    // forms leave it out, as they leave out the space beyond a free surface.
+    auto readOf = [&](std::size_t j, const Vec3 &rij) {
+      const double pj = pressureOf(j, rij);
+      return kind[j] == ParticleKind::Wall && pj <= 0.0 ? std::max(0.0, p[i] + dot(dummy_gradient, rij)) : pj;
+    };
     auto outOfWater = [&](ParticleKind k, double pj) { return k != ParticleKind::Fluid && pj <= 0.0; };
     // Khayyer & Gotoh (2011): C_i sum_j (P_j - P_i) W r_ij / r^2 with the corrective matrix
     // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set.
@@ -114,7 +120,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
         const std::size_t j = narrow.index[k];
         const Vec3 rij = x[j] - x[i];
         if (norm2(rij) >= m_wg.re * m_wg.re) continue; // rows may reach past re
-        const double pj = pressureOf(j, rij);
+        const double pj = readOf(j, rij);
         if (!outOfWater(kind[j], pj)) base = std::min(base, pj);
       }
     // A repulsion over the whole row makes the lattice unstable to shear: a pair's repulsion has
@@ -134,7 +140,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       const Vec3 rij = x[j] - x[i];
       const double r2 = norm2(rij);
       if (r2 <= 0 || r2 >= m_wg.re * m_wg.re) continue;
-      const double pj = pressureOf(j, rij);
+      const double pj = readOf(j, rij);
       if (outOfWater(kind[j], pj)) continue; // missing, as beyond a free surface: C_i renormalises
       const double r = std::sqrt(r2);
       const double w = m_wg(r) / r2;

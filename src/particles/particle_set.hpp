@@ -46,7 +46,8 @@ public:
   std::vector<GlobalId> &globalId() { return m_global_id; }
   std::vector<double> &numberDensity() { return m_number_density; }
   /// 0 interior, 1 surface (a Dirichlet pressure), kDryWall a wall particle with no water at its
-  /// mirror image (P = 0; mps/free_surface.hpp)
+  /// mirror image, or at the water line where the rows are completed (P = 0; wallSurfaceFlag in
+  /// mps/free_surface.hpp)
   std::vector<std::uint8_t> &surface() { return m_surface; }
   std::vector<GlobalRow> &ppeRow() { return m_ppe_row; }
 

@@ -412,7 +412,6 @@ void TimeStepper::detectFreeSurface() {
   auto &surface = m_particles.surface();
   const std::size_t owned = m_particles.ownedCount();
   std::fill(surface.begin(), surface.end(), 0);
-  m_wall_mirror.assign(owned, -1);
   for (std::size_t i = 0; i < owned; ++i) // fluid first: the walls mirror their states
     if (m_particles.isFluid(i)) {
       const SurfaceState s = classifyFluid(m_operators, m_surface, x, kind, m_neighbors.narrow, i, m_config.tank_size);
@@ -425,8 +424,7 @@ void TimeStepper::detectFreeSurface() {
       const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, m_neighbors.wide, i,
                                             m_config.tank_size);
       n[i] = s.number_density;
-      surface[i] = wallSurfaceFlag(s);
-      m_wall_mirror[i] = s.mirrored;
+      surface[i] = wallSurfaceFlag(s, completesRows(m_config.mps.surface_condition));
     }
   m_halo.gather(surface);
 }
@@ -480,19 +478,16 @@ void TimeStepper::setSurfacePressure() {
       if (surface[i]) p[i] = 0.0;
     return;
   }
+  // with the half layer every wall particle flagged is dry (wallSurfaceFlag): 0, out of the rows
   const auto &x = m_particles.position();
   const auto &kind = m_particles.kind();
-  const std::size_t owned = m_particles.ownedCount();
-  for (std::size_t i = 0; i < owned; ++i)
-    if (surface[i] && m_particles.isFluid(i))
-      p[i] = halfLayerPressure(m_dummy_gradient[i],
-                               surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size),
-                               m_config.spacing);
-  m_halo.gather(p);
-  // a wall particle at the water line carries the value of the fluid particle it mirrors; dry: 0
-  for (std::size_t i = 0; i < owned; ++i)
-    if (surface[i] && kind[i] == ParticleKind::Wall)
-      p[i] = m_wall_mirror[i] >= 0 ? p[static_cast<std::size_t>(m_wall_mirror[i])] : 0.0;
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
+    if (surface[i])
+      p[i] = m_particles.isFluid(i) ? halfLayerPressure(m_dummy_gradient[i],
+                                                        surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i,
+                                                                      m_config.tank_size),
+                                                        m_config.spacing)
+                                    : 0.0;
   m_halo.gather(p);
 }
 

@@ -176,7 +176,6 @@ private:
   std::vector<Vec3> m_start_velocity; ///< u^n of owned particles, for the source of eq. (8)
   std::vector<Vec3> m_source_rate;    ///< owned and ghost: the rate whose divergence eq. (8) removes
   std::vector<Vec3> m_viscous_change;
-  std::vector<std::int64_t> m_wall_mirror; ///< owned walls: the fluid particle each mirrors (-1: none)
   std::vector<RowRule> m_row_rules; ///< owned and ghost: which particles get neighbour rows
   std::vector<double> m_rhs;
   std::vector<Vec3> m_collision_change;

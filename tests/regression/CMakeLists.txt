@@ -13,8 +13,9 @@ set_tests_properties(regression-np2-hydrostatic-coarse PROPERTIES LABELS regress
 # The PPE source must not depend on the step length (issue 10): still water's first step against
 # rho g (d - z), and a last step cut to 0.9, 0.7 and 0.5 dt against the uncut run within 3 %.
 # At commit b452371 the first step read +83 % and the cut steps -16, -70 and -100 %. With
-# mps.surface_condition half_layer the first step is held to 3 % (measured -1.5 % at 4.01 l0,
-# -0.3 % at 2.1 l0; a742f0c had no such option, and its paper's condition reads +3.6 %).
+# mps.surface_condition half_layer the first step is held to 3 % (measured -1.9 % at 4.01 l0,
+# -0.5 % at 2.1 l0 since the wall at the water line is completed; a742f0c had no such option,
+# and its paper's condition reads +3.6 %).
 add_test(NAME regression-np2-dt-change
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} dtchange --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>

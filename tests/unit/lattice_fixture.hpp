@@ -55,9 +55,10 @@ inline FreeSurfaceCriterion defaultSurfaceCriterion() {
   return {m.surface_low, m.surface_high, m.surface_asymmetry};
 }
 
-/// Free-surface flags of all particles of a single-rank set, as TimeStepper sets them.
+/// Free-surface flags of all particles of a single-rank set, as TimeStepper sets them
+/// (`complete_rows`: mps.surface_condition completed or half_layer; wallSurfaceFlag).
 inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const NeighborList &list,
-                        const Vec3 &tank_size) {
+                        const Vec3 &tank_size, bool complete_rows = false) {
   auto &surface = particles.surface();
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.isFluid(i))
@@ -67,7 +68,7 @@ inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const N
     if (particles.kind()[i] == ParticleKind::Wall) {
       const SurfaceState s =
           classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size);
-      surface[i] = wallSurfaceFlag(s);
+      surface[i] = wallSurfaceFlag(s, complete_rows);
     }
 }
 

@@ -183,6 +183,33 @@ TEST_CASE("the corrected gradient leaves out wall particles out of the water", "
   }
 }
 
+TEST_CASE("the corrected gradients read a wall particle without pressure as a dummy", "[gradient]") {
+  // the water line 1.5 spacings above the block's centre c; every particle above c's layer is a
+  // wall particle with P = 0, as the completed rows leave one at the water line
+  // (wallSurfaceFlag). Read at c's quasi-static P_c + rho f . r (0.5 rho g l0 one layer up, out of
+  // the water two layers up), the gradient is what it is with those particles holding the
+  // hydrostatic pressure themselves. Left out of the water instead (before stop 21), the layer
+  // just above took no part in corrected_minimum's repulsion, whose other pairs then pushed c up
+  const LatticeBlock block(4);
+  const double rho_g = 9810.0, zc = block.x[block.c].z, level = zc + 1.5 * l0;
+  std::vector<double> unknown(block.x.size()), held(block.x.size());
+  std::vector<ParticleKind> kind(block.x.size(), ParticleKind::Fluid);
+  for (std::size_t i = 0; i < block.x.size(); ++i) {
+    const double z = block.x[i].z;
+    held[i] = std::max(0.0, rho_g * (level - z));
+    unknown[i] = z > zc + 0.5 * l0 ? 0.0 : held[i];
+    if (z > zc + 0.5 * l0) kind[i] = ParticleKind::Wall;
+  }
+  const Vec3 hydrostatic{0, 0, -rho_g};
+  for (GradientForm form : {GradientForm::Corrected, GradientForm::CorrectedMinimum}) {
+    const MpsOperators ops(l0, re_g, re_l, form);
+    const Vec3 read = ops.pressureGradient(block.x, unknown, kind, block.list.narrow, block.c, hydrostatic);
+    const Vec3 reference = ops.pressureGradient(block.x, held, kind, block.list.narrow, block.c, hydrostatic);
+    INFO("form " << static_cast<int>(form) << ": read " << read.z << ", held " << reference.z << " Pa/m");
+    CHECK(norm(read - reference) < 1e-8 * rho_g);
+  }
+}
+
 TEST_CASE("a repulsion within l0 or of the Wendland shape does not push a sheared lattice's layers apart", "[gradient]") {
   // alternate horizontal layers of the lattice block slid by +-0.05 l0 along x, in hydrostatic
   // pressure (linear: the exact part of the corrected gradient gives rho g whatever the positions).

@@ -23,10 +23,11 @@ struct StillTank {
   MpsOperators ops{config.spacing, 2.1 * config.spacing, 4.01 * config.spacing};
   NeighborList list;
 
-  StillTank() {
+  /// `complete_rows`: the flags of mps.surface_condition completed or half_layer (wallSurfaceFlag)
+  explicit StillTank(bool complete_rows = false) {
     buildNeighborList(particles.position(), particles.ownedCount(), 4.01 * config.spacing, 2.1 * config.spacing,
                       nullptr, list);
-    test::classifyAll(particles, ops, list, config.tank_size);
+    test::classifyAll(particles, ops, list, config.tank_size, complete_rows);
   }
 };
 
@@ -127,22 +128,19 @@ HydrostaticError hydrostaticError(StillTank &tank, bool complete_rows) {
 }
 
 /// Gives every surface particle the half layer's Dirichlet pressure, as TimeStepper does:
-/// fluid from its own normal, a wall particle from the fluid particle it mirrors.
+/// fluid from its own normal; flagged wall particles are dry (completed rows) and read 0.
 void setHalfLayerPressure(StillTank &tank, const Vec3 &hydrostatic) {
   auto &p = tank.particles.pressure();
   const auto &x = tank.particles.position();
   const auto &kind = tank.particles.kind();
   const auto &surface = tank.particles.surface();
   for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i)
-    if (surface[i] && kind[i] == ParticleKind::Fluid)
-      p[i] = halfLayerPressure(hydrostatic, surfaceNormal(tank.ops, x, kind, tank.list.narrow, i, tank.config.tank_size),
-                               tank.config.spacing);
-  for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i)
-    if (surface[i] && kind[i] == ParticleKind::Wall) {
-      const SurfaceState s =
-          classifyWall(tank.ops, x, kind, surface, tank.list.narrow, tank.list.wide, i, tank.config.tank_size);
-      p[i] = s.mirrored >= 0 ? p[static_cast<std::size_t>(s.mirrored)] : 0.0;
-    }
+    if (surface[i])
+      p[i] = kind[i] == ParticleKind::Fluid
+                 ? halfLayerPressure(hydrostatic, surfaceNormal(tank.ops, x, kind, tank.list.narrow, i,
+                                                                tank.config.tank_size),
+                                     tank.config.spacing)
+                 : 0.0;
 }
 } // namespace
 
@@ -176,9 +174,9 @@ TEST_CASE("still water: completed rows and the half layer make the PPE exact for
   const Vec3 hydrostatic{0, 0, -rho * g};
   StillTank truncated;
   const HydrostaticError paper = hydrostaticError(truncated, false);
-  StillTank completed;
+  StillTank completed(true);
   const HydrostaticError centres = hydrostaticError(completed, true);
-  StillTank half_layer;
+  StillTank half_layer(true);
   setHalfLayerPressure(half_layer, hydrostatic);
   const HydrostaticError water_line = hydrostaticError(half_layer, true);
   INFO("largest |P - rho g (d - z)| / (rho g l0), away from the side walls and anywhere: truncated rows "
@@ -187,10 +185,11 @@ TEST_CASE("still water: completed rows and the half layer make the PPE exact for
        << water_line.where.y << ", " << water_line.where.z << "); away from the walls at z = " << water_line.interior_where.z);
   CHECK(paper.interior > 0.3);
   CHECK(centres.interior == Approx(0.5).margin(0.02));
-  // measured: 0.034 rho g l0 away from the side walls, 0.11 in a vertical edge of the tank (with
-  // the dry wall particles' P = 0 in the rows instead of completed: 0.044 and 0.15)
-  CHECK(water_line.interior < 0.05);
-  CHECK(water_line.worst < 0.15);
+  // measured: 6e-7 rho g l0 (the solver's tolerance). Before the wall particles at the water line
+  // were completed (wallSurfaceFlag) they held their image's half-layer pressure as a Dirichlet
+  // value: 0.034 away from the side walls, 0.11 in a vertical edge of the tank
+  CHECK(water_line.interior < 1e-4);
+  CHECK(water_line.worst < 1e-4);
 }
 
 TEST_CASE("BoomerAMG built on the narrow stencil solves the same wide system", "[ppe]") {
