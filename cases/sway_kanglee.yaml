@@ -17,5 +17,6 @@ motion:
 probes:
   P: [0.0, 0.175, 0.0575]   # left wall, 0.0575 m above the bottom
 output: {dir: out/sway_kanglee, probe_every: 1.0e-3}
-mps: {re_gradient: 2.1, re_laplacian: 4.01, gamma: 0.01}
+# The paper's scheme, pinned: the default (stop 21) is validated at the coarse spacings only
+mps: {re_gradient: 2.1, re_laplacian: 4.01, gamma: 0.01, gradient: conservative, surface_condition: particles, repulsion_radius: 0, collision_distance: 0.5}
 ppe: {ksp_rtol: 1.0e-8}

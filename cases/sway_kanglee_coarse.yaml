@@ -21,5 +21,8 @@ motion:
 probes:
   P: [0.0, 0.175, 0.0575]   # left wall, 0.0575 m above the bottom
 output: {dir: out/sway_kanglee_coarse, every: 0.05}
-mps: {re_gradient: 2.1, re_laplacian: 4.01, gamma: 0.01}
+# The default scheme (corrected_minimum, the Laplacian at 2.1 l0, the half layer; docs/validation.md,
+# stop 21); the paper's is -mps_gradient conservative -mps_re_laplacian 4.01
+# -mps_surface_condition particles -mps_repulsion_radius 0 -mps_collision_distance 0.5
+mps: {re_gradient: 2.1, gamma: 0.01}
 ppe: {ksp_rtol: 1.0e-8}

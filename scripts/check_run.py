@@ -29,10 +29,10 @@
   check_run.py stress --exe build/mpslosh --case cases/multidof_A_coarse.yaml --out DIR
       the stress subset of docs/stability.md that does not depend on machine speed: Case A at
       the tank's first natural frequency at twice the case's dt for 1 s (completes, no particle
-      lost, number density ratio within [0.75, 1.25]); the same at four times the case's dt for
+      lost, number density ratio within [0.75, 1.25]); the same at twenty times the case's dt for
       0.3 s (steps fail, are taken again at half their dt and the run completes, no particle
-      lost); and a forced blow-up (mps.gradient corrected in still water at l0 = 0.05 m, unstable
-      today) that the speed guard stops: exit 1, one line naming the cause and the last good step.
+      lost); and a forced blow-up (mps.gradient corrected in the paper's scheme, still water at
+      l0 = 0.05 m, unstable) that the speed guard stops: exit 1, one line naming the cause and the last good step.
 Exit status 0 when every check holds; the last line says "N passed, M failed".
 """
 import argparse
@@ -418,7 +418,9 @@ def check_peak(args):
 def check_stress(args):
     resonant = [args.case, "-motion_omega", "5.389", "-time_courant", "0"]
     checks = []
-    for name, dt, end in (("resonant", "0.004", "1.0"), ("resonant_dt4x", "0.008", "0.3")):
+    # at 20 times the case's dt the first step's fall, g dt^2 = 0.63 l0, is more than the halo
+    # allows (0.375 l0): it must be retried whatever the scheme (the paper's already failed at 4 times)
+    for name, dt, end in (("resonant", "0.004", "1.0"), ("resonant_dt20x", "0.04", "0.3")):
         folder = os.path.join(args.out, name)
         r = run(args, resonant + ["-time_dt", dt, "-time_end", end, "-output_dir", folder], timeout=600)
         s = read_summary(folder) if r.returncode == 0 else None
@@ -431,11 +433,13 @@ def check_stress(args):
             checks.append(("Case A at resonance, twice its dt, 1 s: completes, none lost, n/n0 bounded", ok, detail))
         else:
             ok = ok and s["step_retries"] > 0 and "taking the step again" in r.stdout
-            checks.append(("Case A at resonance, four times its dt: failing steps are retried and it completes", ok, detail))
+            checks.append(("Case A at resonance, twenty times its dt: failing steps are retried and it completes", ok, detail))
     still = os.path.join(os.path.dirname(args.case), "hydrostatic_coarse.yaml")
     blow_up = os.path.join(args.out, "blow_up")
-    r = run(args, [still, "-mps_gradient", "corrected", "-particles_spacing", "0.05", "-time_end", "3",
-                   "-output_dir", blow_up], timeout=600)
+    # the paper's scheme with the corrected gradient and no repulsion (the default, stop 21, is stable)
+    r = run(args, [still, "-mps_gradient", "corrected", "-mps_re_laplacian", "4.01", "-mps_surface_condition", "particles",
+                   "-mps_repulsion_radius", "0", "-mps_collision_distance", "0.5",
+                   "-particles_spacing", "0.05", "-time_end", "3", "-output_dir", blow_up], timeout=600)
     check = one_line("a forced blow-up is stopped by the speed guard", r, "the flow has become unstable")
     saved = [l for l in r.stderr.splitlines() if "the last good step" in l and ".h5" in l]
     path = saved[0].split(" is in ")[1].split(":")[0] if saved else ""

@@ -61,12 +61,15 @@ CENTRED_AXES = (0, 1)
 # estimate-defaults checks them against `mpslosh -print_case_keys json`.
 DEFAULTS = {
     "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
-    "mps_re_gradient": 2.1, "mps_re_laplacian": 4.01,
+    "mps_re_gradient": 2.1, "mps_re_laplacian": 2.1,
     "output_every": 0.0, "output_checkpoint_every": 0.0, "output_checkpoint_keep": 2, "output_probe_every": 0.0,
 }
 
 # ------------------------------------------------------------------ measured figures
 
+# The fits were measured with the paper's scheme (the Laplacian at 4.01 l0, the default until
+# stop 21): for the default scheme at 2.1 l0, whose rows hold about 32 entries instead of 256,
+# they are upper bounds (docs/performance.md: 2.3 times less time and memory per step).
 MEASURED = {
     # `estimate.py --calibrate` of the runs below (README, "Running on a cluster", has the commands):
     # sway_kanglee_coarse.yaml at l0 = 0.05, 0.025, 0.0125 m on 1 rank (l0 = 0.0125 m twice) for the

@@ -65,11 +65,11 @@ struct MpsParameters {
   double surface_low = 0.0;  ///< n/n0 below which a particle is surface (paper sec. 2.5)
   double surface_high = 0.0; ///< n/n0 at or above which a particle is interior
   double surface_asymmetry = 0.0; ///< |F| threshold as a fraction of |F|0, paper eq. 11
-  GradientForm gradient_form = GradientForm::Conservative;
+  GradientForm gradient_form = GradientForm::CorrectedMinimum;
   double repulsion_radius = 0.0; ///< l0; corrected_minimum's repulsive part within it (0: re_gradient)
   RepulsionShape repulsion_shape = RepulsionShape::Kernel; ///< corrected_minimum's repulsive pair weight
   double repulsion_strength = 1.0; ///< factor on corrected_minimum's repulsive part
-  SurfaceCondition surface_condition = SurfaceCondition::Particles; ///< where the free surface's P = 0 holds
+  SurfaceCondition surface_condition = SurfaceCondition::HalfLayer; ///< where the free surface's P = 0 holds
   double collision_distance = 0.0; ///< l0; collision model (Lee et al. 2011); 0 = off
   double collision_restitution = 0.0;
   bool clamp_negative_pressure = false; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)

@@ -320,8 +320,8 @@ void addMps(std::vector<CaseKey> &keys) {
   keys.push_back(bound(number("mps.re_gradient", "l0", 2.1, between(1, true, 6, true),
                               "support radius of number density, gradient, divergence (the paper's)"),
                        [](auto &c) -> auto & { return c.mps.re_gradient; }));
-  keys.push_back(bound(number("mps.re_laplacian", "l0", 4.01, between(1, true, 8, true),
-                              "support radius of the Laplacian, at least mps.re_gradient (the paper's)"),
+  keys.push_back(bound(number("mps.re_laplacian", "l0", 2.1, between(1, true, 8, true),
+                              "support radius of the Laplacian, at least mps.re_gradient (the paper's: 4.01)"),
                        [](auto &c) -> auto & { return c.mps.re_laplacian; }));
   keys.push_back(bound(number("mps.gamma", "-", 0.01, between(0, false, 1, false), "blending of the mixed-source PPE, eq. 8"),
                        [](auto &c) -> auto & { return c.mps.gamma; }));
@@ -342,14 +342,15 @@ void addMps(std::vector<CaseKey> &keys) {
   keys.push_back(bound(number("mps.surface_asymmetry", "|F|0", 0.9, positive(),
                               "between the two, surface if |F| exceeds this times |F|0 (the paper's)"),
                        [](auto &c) -> auto & { return c.mps.surface_asymmetry; }));
-  keys.push_back(bound(number("mps.collision_distance", "l0", 0.5, between(0, false, 1, true),
-                              "collision model: approaching pairs closer than this exchange momentum (0 = off)"),
+  keys.push_back(bound(number("mps.collision_distance", "l0", 0.9, between(0, false, 1, true),
+                              "collision model: approaching pairs closer than this exchange momentum (0 = off; "
+                              "the paper's scheme: 0.5)"),
                        [](auto &c) -> auto & { return c.mps.collision_distance; }));
   keys.push_back(bound(number("mps.collision_restitution", "-", 0.2, between(0, false, 1, false),
                               "collision model restitution coefficient"),
                        [](auto &c) -> auto & { return c.mps.collision_restitution; }));
-  keys.push_back(boundChoice(choice("mps.gradient", "conservative",
-                                    {{"conservative", "eq. 5, P_i + P_j"},
+  keys.push_back(boundChoice(choice("mps.gradient", "corrected_minimum",
+                                    {{"conservative", "eq. 5, P_i + P_j (the paper's)"},
                                      {"minimum", "P_j - min P"},
                                      {"corrected", "C_i (P_j - P_i), Khayyer & Gotoh 2011"},
                                      {"corrected_minimum", "C_i (P_j - min P): corrective matrix, repulsive pairs"}},
@@ -357,9 +358,10 @@ void addMps(std::vector<CaseKey> &keys) {
                              std::vector<GradientForm>{GradientForm::Conservative, GradientForm::Minimum,
                                                        GradientForm::Corrected, GradientForm::CorrectedMinimum},
                              [](auto &c) -> auto & { return c.mps.gradient_form; }));
-  keys.push_back(bound(number("mps.repulsion_radius", "l0", 0.0, between(0, false, 6, false),
-                              "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient; 1 keeps "
-                              "still water still but lets moving flows cluster (docs/validation.md)"),
+  keys.push_back(bound(number("mps.repulsion_radius", "l0", 1.0, between(0, false, 6, false),
+                              "corrected_minimum: radius of the repulsive part (P_i - min P); 0 = mps.re_gradient, a "
+                              "still lattice unstable to shear; 1 keeps still water still, with the collision model at "
+                              "0.9 l0 for moving flows (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
   keys.push_back(bound(number("mps.repulsion_strength", "-", 1.0, between(0, true, 20, false),
                               "corrected_minimum: factor on the repulsive part (P_i - min P)"),
@@ -371,7 +373,7 @@ void addMps(std::vector<CaseKey> &keys) {
                              std::vector<RepulsionShape>{RepulsionShape::Kernel, RepulsionShape::Wendland},
                              [](auto &c) -> auto & { return c.mps.repulsion_shape; }));
   keys.push_back(boundChoice(
-      choice("mps.surface_condition", "particles",
+      choice("mps.surface_condition", "half_layer",
              {{"particles", "P = 0 on the surface particles, rows truncated beyond them (the paper's)"},
               {"completed", "P = 0 on the surface particles, rows completed at the quasi-static pressure"},
               {"half_layer", "completed, the water line l0/2 beyond the surface particles' centres"}},

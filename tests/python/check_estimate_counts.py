@@ -19,7 +19,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 CASES = [
     ("sway_kanglee_coarse.yaml", []),
-    ("sway_kanglee_coarse.yaml", ["-particles_spacing", "0.05", "-mps_re_gradient", "3.1"]),
+    ("sway_kanglee_coarse.yaml", ["-particles_spacing", "0.05", "-mps_re_gradient", "3.1", "-mps_re_laplacian", "4.01"]),
     ("roll_delorme_coarse.yaml", []),
     ("roll_spheric10_coarse.yaml", []),
     ("hydrostatic_coarse.yaml", ["-particles_spacing", "0.03"]),

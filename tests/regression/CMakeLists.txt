@@ -37,7 +37,7 @@ add_test(NAME regression-np2-bad-input
 set_tests_properties(regression-np2-bad-input PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
 
 # The stress subset (issue 13, docs/stability.md) that does not depend on machine speed: a
-# resonant run at twice its dt, one at four times its dt that needs retries, a forced blow-up.
+# resonant run at twice its dt, one at twenty times its dt that needs retries, a forced blow-up.
 add_test(NAME regression-np2-stress
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} stress --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>

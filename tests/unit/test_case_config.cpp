@@ -62,7 +62,7 @@ TEST_CASE("a valid case is read with its defaults", "[config]") {
   CHECK(c.tank_size.x == 0.8);
   CHECK(c.fluid_hi.z == 0.25);
   CHECK(c.density == 1000.0);
-  CHECK(c.mps.re_laplacian == 4.01);
+  CHECK(c.mps.re_laplacian == 2.1);
   CHECK(c.motion.dof[static_cast<int>(Dof::Roll)].amplitude == Approx(4 * M_PI / 180));
   CHECK(c.motion.dof[static_cast<int>(Dof::Roll)].omega == 4.49);
   CHECK(c.motion.rotates());
@@ -194,7 +194,11 @@ TEST_CASE("the key table: every default lies in its range, is one of its choices
       CHECK(std::any_of(key.choices.begin(), key.choices.end(), [&](const Choice &c) { return c.name == *v; }));
   }
   const CaseConfig d = defaultCaseConfig();
-  CHECK(d.mps.re_laplacian == 4.01);
+  CHECK(d.mps.re_laplacian == 2.1); // the improved scheme (docs/validation.md, stop 21); the paper's: 4.01
+  CHECK(d.mps.gradient_form == GradientForm::CorrectedMinimum);
+  CHECK(d.mps.surface_condition == SurfaceCondition::HalfLayer);
+  CHECK(d.mps.repulsion_radius == 1.0);
+  CHECK(d.mps.collision_distance == 0.9);
   CHECK(d.mps.surface_high == 0.97);
   CHECK(d.balance.interval == 50);
   CHECK(d.checkpoint_keep == 2);
