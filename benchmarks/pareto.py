@@ -43,8 +43,13 @@ CASES = {
     "spheric10": {"file": "cases/roll_spheric10_coarse.yaml", "end": 6.6, "spacing": 0.0155},
 }
 
+# The paper's scheme, the default until stop 21 (docs/performance.md's tables before stop 21 are of it)
+PAPER = ["-mps_gradient", "conservative", "-mps_re_laplacian", "4.01", "-mps_surface_condition", "particles",
+         "-mps_repulsion_radius", "0", "-mps_collision_distance", "0.5"]
+
+
 # (name, extra options); the spacing factor multiplies the case's l0
-def variants(suite):
+def variants(suite, scheme="default"):
     radii = [("re4.01", ["-mps_re_laplacian", "4.01"]), ("re3.1", ["-mps_re_laplacian", "3.1"]),
              ("re2.1", ["-mps_re_laplacian", "2.1"])]
     solvers = [("rtol1e-8", ["-ppe_ksp_rtol", "1e-8"]), ("rtol1e-6", ["-ppe_ksp_rtol", "1e-6"]),
@@ -54,7 +59,9 @@ def variants(suite):
     for factor in spacings:
         for rname, ropt in radii:
             for sname, sopt in (solvers if suite == "full" or rname == "re4.01" else solvers[:1]):
-                out.append((f"l0x{factor:g}_{rname}_{sname}", factor, ropt + sopt))
+                base = PAPER if scheme == "paper" else []
+                prefix = "paper_" if scheme == "paper" else ""
+                out.append((f"{prefix}l0x{factor:g}_{rname}_{sname}", factor, base + ropt + sopt))
     return out
 
 
@@ -164,6 +171,8 @@ def plot(case, rows, png):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--suite", choices=["quick", "full"], default="quick")
+    parser.add_argument("--scheme", choices=["default", "paper"], default="default",
+                        help="the default scheme (stop 21) or the paper's, whose -mps_re_laplacian the sweep varies")
     parser.add_argument("--cases", default="hydrostatic,surge_linear,spheric10")
     parser.add_argument("--ranks", type=int, default=1)
     parser.add_argument("--repeat", type=int, default=1)
@@ -177,7 +186,7 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     prefix = args.png_prefix or os.path.join(args.out, "pareto_")
-    configs = variants(args.suite)
+    configs = variants(args.suite, args.scheme)
     if args.only:
         keep = set(args.only.split(","))
         configs = [c for c in configs if c[0] in keep]
