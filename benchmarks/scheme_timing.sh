@@ -22,16 +22,15 @@ for k in $(seq "$repeat"); do
     echo "$name $dir" >> "$out/still.txt"
   done
 done
-/usr/bin/python3 - "$out/still.txt" <<'PY'
-import collections, json, statistics, sys
+/usr/bin/python3 - "$out/still.txt" "$root/scripts" <<'PY'
+import collections, statistics, sys
+sys.path.insert(0, sys.argv[2])
+from mpslosh_py import readers
 runs = collections.defaultdict(list)
 for line in open(sys.argv[1]):
     name, d = line.split()
-    s = json.load(open(d + "/summary.json"))
-    st = s["stage_seconds_max_rank"]
-    step = sum(v for k, v in st.items() if k not in ("Output", "Checkpoint"))
-    runs[name].append((1e6 * step / (s["steps"] * s["fluid_particles"]),
-                       1024 * s["peak_rss_mb_max_rank"] * s["ranks"] / s["fluid_particles"], s["ksp_iterations_mean"]))
+    c = readers.step_cost(d)
+    runs[name].append((c["us_per_particle_step"], c["kb_per_particle"], c["ksp_iterations"]))
 for name, rows in runs.items():
     us = [r[0] for r in rows]
     print(f"{name:10s} us per fluid particle-step {', '.join(f'{u:.2f}' for u in us)}: median {statistics.median(us):.2f}; "

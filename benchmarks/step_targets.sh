@@ -31,17 +31,16 @@ for r in $(seq "$repeat"); do
     echo "$name $dir" >> "$out/still.txt"
   done
 done
-/usr/bin/python3 - "$out/still.txt" <<'PY'
-import json, statistics, sys, collections
+/usr/bin/python3 - "$out/still.txt" "$root/scripts" <<'PY'
+import statistics, sys, collections
+sys.path.insert(0, sys.argv[2])
+from mpslosh_py import readers
 runs = collections.defaultdict(list)
 for line in open(sys.argv[1]):
     name, d = line.split()
-    s = json.load(open(d + "/summary.json"))
-    st = s["stage_seconds_max_rank"]
-    step = sum(v for k, v in st.items() if k not in ("Output", "Checkpoint"))
-    runs[name].append((1e6 * step / (s["steps"] * s["fluid_particles"]),
-                       1024 * s["peak_rss_mb_max_rank"] * s["ranks"] / s["fluid_particles"],
-                       s["ksp_iterations_mean"], st["Pressure"] / step, s["fluid_particles"]))
+    c = readers.step_cost(d)
+    runs[name].append((c["us_per_particle_step"], c["kb_per_particle"], c["ksp_iterations"], c["pressure_share"],
+                       c["fluid_particles"]))
 print(f"{'variant':18s} {'us/fluid p-step':>16s} {'KB/fluid p':>11s} {'KSP its':>8s} {'Pressure share':>15s}  (medians of {len(runs['np2_re4.01'])})")
 med = {}
 for name, rows in runs.items():

@@ -46,6 +46,20 @@ def read_summary(run):
         return json.load(f)
 
 
+def step_cost(run):
+    """A run's cost per step from its summary.json: us per fluid particle-step over the step's
+    stages on the slowest rank (Output and Checkpoint left out), KB of peak memory per fluid
+    particle (the largest rank's peak RSS times the ranks), the mean KSP iterations, and the
+    Pressure stage's share of the step."""
+    s = read_summary(run)
+    stages = s["stage_seconds_max_rank"]
+    step = sum(v for k, v in stages.items() if k not in ("Output", "Checkpoint"))
+    return {"us_per_particle_step": 1e6 * step / (s["steps"] * s["fluid_particles"]),
+            "kb_per_particle": 1024 * s["peak_rss_mb_max_rank"] * s["ranks"] / s["fluid_particles"],
+            "ksp_iterations": s["ksp_iterations_mean"], "pressure_share": stages["Pressure"] / step,
+            "fluid_particles": s["fluid_particles"]}
+
+
 # ---------------------------------------------------------------- case_resolved.yaml
 
 def parse_scalar(text):

@@ -7,6 +7,7 @@ usage: /usr/bin/python3 tests/python/test_mpslosh_py.py [NAME ...]   (NAME: test
 Debian's python3 with numpy, h5py and matplotlib. Prints "ok NAME" or "FAIL NAME: why" per test;
 the last line says "N passed, M failed"; exit status 1 if any failed.
 """
+import json
 import math
 import os
 import subprocess
@@ -73,6 +74,17 @@ def test_readers_import_without_numpy():
     out = subprocess.run([sys.executable, "-c", code, SCRIPTS, path, os.path.dirname(path)],
                          capture_output=True, text=True, check=True).stdout.strip()
     assert out == "[]", out
+
+
+def test_step_cost_of_a_summary():
+    # 2 steps of 1000 fluid particles on 2 ranks: 0.3 s of stages (Output left out) is 150 us a
+    # particle-step; 10 MB on the largest rank is 20.48 KB a particle
+    run = os.path.dirname(write("run_cost/summary.json", json.dumps({
+        "steps": 2, "fluid_particles": 1000, "ranks": 2, "peak_rss_mb_max_rank": 10.0, "ksp_iterations_mean": 7.5,
+        "stage_seconds_max_rank": {"Pressure": 0.2, "Neighbors": 0.1, "Output": 5.0}})))
+    c = readers.step_cost(run)
+    assert math.isclose(c["us_per_particle_step"], 150.0) and math.isclose(c["kb_per_particle"], 20.48), c
+    assert c["ksp_iterations"] == 7.5 and math.isclose(c["pressure_share"], 2 / 3), c
 
 
 def test_read_resolved_and_excitation_omega():
