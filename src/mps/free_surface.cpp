@@ -49,15 +49,15 @@ SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3>
   const Vec3 image = mirror.image(x[i], (1 << mirror.count) - 1);
   const double spacing = operators.spacing();
   double nearest = spacing * spacing;
-  bool found = false;
+  state.dry = true;
   // the image lies up to sqrt(3) l0 away (corners): search the wide row
   for (std::int64_t k = wide.begin(i); k < wide.end(i); ++k) {
     const std::size_t j = wide.index[k];
     if (kind[j] != ParticleKind::Fluid) continue;
     const double d2 = norm2(x[j] - image);
-    if (d2 < nearest) nearest = d2, found = true, state.surface = surface[j] != 0, state.mirrored = static_cast<std::int64_t>(j);
+    if (d2 < nearest) nearest = d2, state.dry = false, state.surface = surface[j] != 0;
   }
-  if (!found) state.surface = true; // dry: mirrored stays -1
+  if (state.dry) state.surface = true;
   return state;
 }
 

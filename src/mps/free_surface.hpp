@@ -37,9 +37,9 @@ struct FreeSurfaceCriterion {
 struct SurfaceState {
   double number_density = 0.0;
   bool surface = false;
-  /// classifyWall: the fluid particle the wall particle mirrors (local index); -1 when dry (no
-  /// fluid particle within l0 of its image; a dry wall particle is surface too)
-  std::int64_t mirrored = -1;
+  /// classifyWall: no fluid particle within l0 of the wall particle's mirror image (a dry wall
+  /// particle is surface too)
+  bool dry = false;
 };
 
 /// ParticleSet::surface()'s flag of a wall particle classified by classifyWall: kDryWall, 1
@@ -53,7 +53,7 @@ struct SurfaceState {
 /// wall particle above), and still water grew restless from the top of the tank's vertical edges
 /// (docs/validation.md, "The water line at the wall (stop 21)").
 inline std::uint8_t wallSurfaceFlag(const SurfaceState &s, bool complete_rows) {
-  if (s.mirrored < 0 || (complete_rows && s.surface)) return kDryWall;
+  if (s.dry || (complete_rows && s.surface)) return kDryWall;
   return static_cast<std::uint8_t>(s.surface);
 }
 SurfaceState classifyFluid(const MpsOperators &operators, const FreeSurfaceCriterion &criterion,
