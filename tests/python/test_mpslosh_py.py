@@ -337,6 +337,22 @@ def test_still_water_figures_of_a_run():
     assert abs(f["speed_mean"] - 0.01) < 1e-12 and abs(f["speed_share"] - 0.01 / np.sqrt(9.81 * 0.25)) < 1e-12, f
 
 
+def test_impact_groups_compare_medians():
+    import compare_impacts
+    # three replicates against two: peaks 100, 300, 200 (median 200, spread -50 and +50 %) against
+    # 150 and 250 (median 200): the medians agree although single runs differ by up to a factor 3
+    def run(name, peak, impulse):
+        write(name + "/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
+            {"reference_time_s": 4.067, "peak_Pa": peak, "impulse_Pa_s": impulse, "max_5ms_mean_Pa": peak / 2}]}}}}))
+        return compare_impacts.read_impacts(os.path.join(TMP, name))
+    a = [run("imp_a1", 100.0, 10.0), run("imp_a2", 300.0, 12.0), run("imp_a3", 200.0, 11.0)]
+    b = [run("imp_b1", 150.0, 10.0), run("imp_b2", 250.0, 10.0)]
+    rows = {row[2]: row for row in compare_impacts.comparison_rows(a, b)}
+    assert rows["peak"][4] == (200.0, 100.0, 300.0) and abs(rows["peak"][6]) < 1e-12, rows["peak"]
+    assert compare_impacts.spread_percent(rows["peak"][4]) == (-50.0, 50.0)
+    assert abs(rows["impulse"][6] - 10.0) < 1e-9, rows["impulse"]  # 11 against 10
+
+
 # ---------------------------------------------------------------- lattice stability
 
 def test_lattice_stability_of_pair_repulsions():
