@@ -10,21 +10,21 @@ namespace mps {
 
 namespace {
 
-/// Bins of a quarter of the search radius, searched four bins out, less the runs of bins that lie
-/// wholly beyond the radius: 9.6 r^3 of candidates for the sphere's 4.2 r^3, against 15.6 r^3
-/// for 5^3 bins of r/2 and 27 r^3 for 3^3 bins of r.
-constexpr int kBinsPerRadius = kNeighborBinsPerRadius;
+/// Bins of r / n, searched n bins out, less the runs of bins that lie wholly beyond the radius:
+/// for n = 4, 9.6 r^3 of candidates for the sphere's 4.2 r^3, against 15.6 r^3 for n = 2 and
+/// 27 r^3 for 3^3 bins of r; fewer candidates, but more runs of bins (neighborBinsPerRadius).
+constexpr int kMaxReach = kMaxNeighborBinsPerRadius;
 
 class CellBins {
 public:
   /// Bins on a fixed grid (the particles' cell order), or over the positions' bounding box.
   CellBins(const std::vector<Vec3> &positions, const CellGrid &grid, double radius)
-      : m_size(grid.cellSize()), m_grid(grid) {
+      : m_size(grid.cellSize()), m_reach(static_cast<int>(std::ceil(radius / m_size * (1 - 1e-12)))), m_grid(grid) {
     fill(positions);
     pruneStencil(radius);
   }
   CellBins(const std::vector<Vec3> &positions, double radius)
-      : m_size(radius / kBinsPerRadius), m_grid(boundingGrid(positions, radius / kBinsPerRadius)) {
+      : m_size(radius / kMaxReach), m_reach(kMaxReach), m_grid(boundingGrid(positions, radius / kMaxReach)) {
     fill(positions);
     pruneStencil(radius);
   }
@@ -32,12 +32,12 @@ public:
   /// For each (dz, dy) the x reach whose bins can hold a point within `radius` of a point in
   /// the centre bin (-1: none).
   void pruneStencil(double radius) {
-    constexpr int reach = kBinsPerRadius;
+    const int reach = m_reach;
     for (int dz = -reach; dz <= reach; ++dz)
       for (int dy = -reach; dy <= reach; ++dy) {
         const double gz = std::max(0, std::abs(dz) - 1) * m_size, gy = std::max(0, std::abs(dy) - 1) * m_size;
         const double left = radius * radius - gz * gz - gy * gy;
-        m_x_reach[dz + reach][dy + reach] =
+        m_x_reach[dz + kMaxReach][dy + kMaxReach] =
             left < 0 ? -1 : std::min(reach, 1 + static_cast<int>(std::floor(std::sqrt(left) / m_size)));
       }
   }
@@ -81,12 +81,12 @@ public:
 
   /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
-    constexpr int reach = kBinsPerRadius;
+    const int reach = m_reach;
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
       for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c[1] + dy, xr = m_x_reach[dz + reach][dy + reach];
+        const int y = c[1] + dy, xr = m_x_reach[dz + kMaxReach][dy + kMaxReach];
         if (y < 0 || y >= m_dims[1] || xr < 0) continue;
         const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
         const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
@@ -95,26 +95,30 @@ public:
     }
   }
 
-  /// Per bin: 1 where it holds a particle whose rule is `rule`.
-  std::vector<std::uint8_t> binsHolding(const std::vector<RowRule> &rules, RowRule rule) const {
-    std::vector<std::uint8_t> holds(m_start.size() - 1, 0);
+  /// Per bin: how many bins up to it along its x line (inclusive) hold a particle whose rule is
+  /// `rule`, so that a run of bins [x0, x1] holds one if count(x1) - count(x0 - 1) > 0.
+  std::vector<std::int32_t> lineCountsHolding(const std::vector<RowRule> &rules, RowRule rule) const {
+    std::vector<std::int32_t> count(m_start.size() - 1, 0);
     for (std::size_t i = 0; i < rules.size(); ++i)
-      if (rules[i] == rule) holds[m_cell_of[i]] = 1;
-    return holds;
+      if (rules[i] == rule) count[m_cell_of[i]] = 1;
+    for (std::size_t line = 0; line < count.size(); line += static_cast<std::size_t>(m_dims[0]))
+      for (int x = 1; x < m_dims[0]; ++x) count[line + x] += count[line + x - 1];
+    return count;
   }
 
-  /// True when a bin that forEachNear(c) visits is flagged.
-  bool anyNear(const std::array<int, 3> &c, const std::vector<std::uint8_t> &flagged) const {
-    constexpr int reach = kBinsPerRadius;
+  /// True when a bin that forEachNear(c) visits holds one of the particles `line_counts` counts
+  /// (lineCountsHolding): one look-up per run of bins instead of one per bin.
+  bool anyNear(const std::array<int, 3> &c, const std::vector<std::int32_t> &line_counts) const {
+    const int reach = m_reach;
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
       for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c[1] + dy, xr = m_x_reach[dz + reach][dy + reach];
+        const int y = c[1] + dy, xr = m_x_reach[dz + kMaxReach][dy + kMaxReach];
         if (y < 0 || y >= m_dims[1] || xr < 0) continue;
         const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
-        for (int x = x0; x <= x1; ++x)
-          if (flagged[flat({x, y, z})]) return true;
+        const std::int32_t before = x0 > 0 ? line_counts[flat({x0 - 1, y, z})] : 0;
+        if (line_counts[flat({x1, y, z})] > before) return true;
       }
     }
     return false;
@@ -122,8 +126,9 @@ public:
 
 private:
   double m_size;
+  int m_reach; ///< bins searched out from the centre bin: radius / m_size, rounded up
   CellGrid m_grid;
-  int m_x_reach[2 * kBinsPerRadius + 1][2 * kBinsPerRadius + 1] = {};
+  int m_x_reach[2 * kMaxReach + 1][2 * kMaxReach + 1] = {};
   std::array<int, 3> m_dims{};
   std::vector<std::int64_t> m_start;
   std::vector<std::size_t> m_cell_of;
@@ -132,6 +137,10 @@ private:
 };
 
 } // namespace
+
+int neighborBinsPerRadius(double radius, double spacing) {
+  return std::clamp(static_cast<int>(std::lround(radius / spacing)), 2, kMaxNeighborBinsPerRadius);
+}
 
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out) {
@@ -146,17 +155,19 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
   if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
   if (rules.size() != positions.size()) throw std::invalid_argument("buildNeighborList: one rule per position");
-  const std::vector<std::uint8_t> anchored = bins.binsHolding(rules, RowRule::Always);
+  const std::vector<std::int32_t> anchored = bins.lineCountsHolding(rules, RowRule::Always);
   const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
   NeighborRows &wide = out.wide, &narrow = out.narrow;
   wide.offset.assign(1, 0);
   narrow.offset.assign(1, 0);
   out.has_row.assign(owned_count, 0);
+  // at equal radii (the default's 2.1 l0 for both) the narrow list is the wide one: written once
+  const bool same = narrow_radius >= wide_radius;
   const std::size_t wide_guess = wide.index.size(), narrow_guess = narrow.index.size(); // last build's sizes
   wide.index.clear();
   narrow.index.clear();
   wide.index.reserve(wide_guess + wide_guess / 8);
-  narrow.index.reserve(narrow_guess + narrow_guess / 8);
+  if (!same) narrow.index.reserve(narrow_guess + narrow_guess / 8);
   for (std::size_t i = 0; i < owned_count; ++i) {
     const Vec3 &pi = positions[i];
     const auto cell = bins.cellOf(pi);
@@ -168,11 +179,15 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
         const double r2 = norm2(pj - pi);
         if (r2 >= wide2) return;
         wide.index.push_back(j);
-        if (r2 < narrow2) narrow.index.push_back(j);
+        if (!same && r2 < narrow2) narrow.index.push_back(j);
       });
     }
     wide.offset.push_back(static_cast<std::int64_t>(wide.index.size()));
-    narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
+    if (!same) narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
+  }
+  if (same) {
+    narrow.offset = wide.offset;
+    narrow.index = wide.index;
   }
 }
 
@@ -187,8 +202,8 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,
                        NeighborList &out) {
-  if (grid.cellSize() * kBinsPerRadius < wide_radius * (1 - 1e-12))
-    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than the wide radius / kNeighborBinsPerRadius");
+  if (grid.cellSize() * kMaxReach < wide_radius * (1 - 1e-12))
+    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than the wide radius / kMaxNeighborBinsPerRadius");
   const CellBins bins(positions, grid, wide_radius);
   buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
 }

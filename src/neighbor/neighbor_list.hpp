@@ -16,9 +16,16 @@
 
 namespace mps {
 
-/// The search bins a radius into this many cells (a CellGrid for the search needs cells of at
-/// least radius / kNeighborBinsPerRadius).
-constexpr int kNeighborBinsPerRadius = 4;
+/// The search bins a radius into at most this many cells (a CellGrid for the search needs cells
+/// of at least radius / kMaxNeighborBinsPerRadius).
+constexpr int kMaxNeighborBinsPerRadius = 4;
+
+/// Bins per search radius for particles about `spacing` apart: bins about one spacing wide, 2 to
+/// kMaxNeighborBinsPerRadius of them. Narrower bins prune more candidates beyond the radius, but
+/// below one particle a bin their runs cost more than the candidates they save (callgrind,
+/// docs/performance.md: at 2.15 l0, 2 bins take a third fewer instructions than 4; at 4.06 l0,
+/// 4 take a sixth fewer than 2).
+int neighborBinsPerRadius(double radius, double spacing);
 
 /// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).
 struct NeighborRows {
@@ -51,7 +58,8 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
 /// The same with a rule per particle (owned and ghost: rules.size() == positions.size()).
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out);
-/// The same, binned on `grid` (cells at least wide radius / kNeighborBinsPerRadius): with the particles in the
+/// The same, binned on `grid` (cells at least wide radius / kMaxNeighborBinsPerRadius; searched as many
+/// cells out as the radius needs): with the particles in the
 /// grid's cell order, every row lists its owned neighbours in nearly ascending index order.
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,

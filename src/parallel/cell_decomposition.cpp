@@ -52,6 +52,19 @@ void CellDecomposition::findNeighborRanks() {
   for (std::size_t c = 0; c < m_owner.size(); ++c)
     if (m_owner[c] == m_rank) foreignOwnersAround(c, m_neighbors);
   std::sort(m_neighbors.begin(), m_neighbors.end());
+  tabulateForeignOwners();
+}
+
+void CellDecomposition::tabulateForeignOwners() {
+  m_foreign.clear();
+  m_foreign_offset.assign(1, 0);
+  std::vector<int> around;
+  for (std::size_t c = 0; c < m_owner.size(); ++c) {
+    around.clear();
+    foreignOwnersAround(c, around);
+    m_foreign.insert(m_foreign.end(), around.begin(), around.end());
+    m_foreign_offset.push_back(m_foreign.size());
+  }
 }
 
 } // namespace mps

@@ -34,11 +34,23 @@ public:
 
   /// Ranks other than this one that own a cell adjacent to one of this rank's cells (sorted).
   const std::vector<int> &neighborRanks() const { return m_neighbors; }
-  /// Ranks other than this one owning any of the 27 cells around `cell`, appended to out.
+  /// Ranks other than the owner of `cell` that own any of the 27 cells around it, appended to out.
   void foreignOwnersAround(std::size_t cell, std::vector<int> &out) const;
+
+  /// The same ranks, from a table made once per owner map: [first, last) of a cell's ranks, in
+  /// the order foreignOwnersAround gives them. The halo asks this for every particle each step.
+  struct RankRange {
+    const int *first, *last;
+    const int *begin() const { return first; }
+    const int *end() const { return last; }
+  };
+  RankRange foreignOwnersOf(std::size_t cell) const {
+    return {m_foreign.data() + m_foreign_offset[cell], m_foreign.data() + m_foreign_offset[cell + 1]};
+  }
 
 private:
   void findNeighborRanks();
+  void tabulateForeignOwners();
 
   Vec3 m_lo;
   Vec3 m_width;
@@ -46,6 +58,8 @@ private:
   int m_rank, m_size;
   std::vector<int> m_owner;
   std::vector<int> m_neighbors;
+  std::vector<std::size_t> m_foreign_offset; ///< per cell, into m_foreign (cellCount() + 1 entries)
+  std::vector<int> m_foreign;               ///< foreignOwnersAround of every cell, one after the other
 };
 
 } // namespace mps

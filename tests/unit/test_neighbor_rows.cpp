@@ -34,7 +34,8 @@ TEST_CASE("CellGrid sorts a shuffled lattice into cell order, stably", "[order]"
 
 TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[neighbors]") {
   // a row of particles along x at l0 = 0.01: an Always (fluid) particle at x = 0, NearAlways
-  // (wall) particles at 0.01 .. 0.29; bins of re/2 searched two bins out reach 1.25 re at most
+  // (wall) particles at 0.01 .. 0.29; bins of re/n searched n bins out reach re + re/n along x,
+  // so with n = 2 to 4 the last particle with a row is within 1.5 re
   const double re = 0.041;
   std::vector<Vec3> x;
   std::vector<RowRule> rules;
@@ -44,52 +45,70 @@ TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[nei
     x.push_back({0.01 * i, 0, 0});
     rules.push_back(RowRule::NearAlways);
   }
-  NeighborList list;
-  buildNeighborList(x, x.size(), re, 0.021, rules, list);
-  CHECK(list.hasRow(0));
-  for (std::size_t i = 1; i < x.size(); ++i) {
-    INFO("particle at x = " << x[i].x);
-    if (x[i].x < re) CHECK(list.hasRow(i)); // within reach of the fluid: always a row
-    if (x[i].x > 1.5 * re) CHECK_FALSE(list.hasRow(i)); // far away: dry, no row
-    if (!list.hasRow(i)) CHECK(list.wide.end(i) == list.wide.begin(i));
+  std::vector<NeighborList> lists(4);
+  buildNeighborList(x, x.size(), re, 0.021, rules, lists[0]);
+  for (int bins = 2; bins <= kMaxNeighborBinsPerRadius; ++bins)
+    buildNeighborList(x, x.size(), re, 0.021, rules, CellGrid({0, 0, 0}, {0.3, 0.01, 0.01}, re / bins),
+                      lists[bins - 1]);
+  for (const NeighborList &list : lists) {
+    CHECK(list.hasRow(0));
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      INFO("particle at x = " << x[i].x);
+      if (x[i].x < re) CHECK(list.hasRow(i)); // within reach of the fluid: always a row
+      if (x[i].x > 1.5 * re) CHECK_FALSE(list.hasRow(i)); // far away: dry, no row
+      if (!list.hasRow(i)) CHECK(list.wide.end(i) == list.wide.begin(i));
+    }
+    // the row of particle 1 holds its neighbours within re, the Always particle among them
+    const auto first = list.wide.index.begin() + list.wide.begin(1), last = list.wide.index.begin() + list.wide.end(1);
+    CHECK(std::find(first, last, 0) != last);
+    CHECK(list.wide.end(1) - list.wide.begin(1) == 5); // x = 0, 0.02, 0.03, 0.04, 0.05 (0.01 is itself)
   }
-  // the row of particle 1 holds its neighbours within re, the Always particle among them
-  const auto first = list.wide.index.begin() + list.wide.begin(1), last = list.wide.index.begin() + list.wide.end(1);
-  CHECK(std::find(first, last, 0) != last);
-  CHECK(list.wide.end(1) - list.wide.begin(1) == 5); // x = 0, 0.02, 0.03, 0.04, 0.05 (0.01 is itself)
 }
 
 TEST_CASE("the pruned bin search finds exactly the pairs within each radius", "[neighbors]") {
-  // random points against an all-pairs search, binned over the bounding box and on a grid
+  // random points against an all-pairs search, binned over the bounding box and on grids of 2, 3
+  // and 4 cells per wide radius; at equal radii the narrow list is the wide one
   std::mt19937 random(11);
   std::uniform_real_distribution<double> u(0.0, 0.1);
   std::vector<Vec3> x(1500);
   for (Vec3 &p : x) p = {u(random), u(random), 0.5 * u(random)};
-  const double wide = 0.0201, narrow = 0.0105;
-  const CellGrid grid({0, 0, 0}, {0.1, 0.1, 0.05}, wide / kNeighborBinsPerRadius);
+  const double wide = 0.0201;
   const std::vector<RowRule> all(x.size(), RowRule::Always);
-  NeighborList boxed, gridded;
-  buildNeighborList(x, x.size(), wide, narrow, nullptr, boxed);
-  buildNeighborList(x, x.size(), wide, narrow, all, grid, gridded);
-  std::size_t wrong = 0, pairs = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    std::set<std::int32_t> expected_wide, expected_narrow;
-    for (std::size_t j = 0; j < x.size(); ++j) {
-      if (j == i) continue;
-      const double r2 = norm2(x[j] - x[i]);
-      if (r2 < wide * wide) expected_wide.insert(static_cast<std::int32_t>(j));
-      if (r2 < narrow * narrow) expected_narrow.insert(static_cast<std::int32_t>(j));
+  for (const double narrow : {0.0105, wide}) {
+    std::vector<NeighborList> lists(4);
+    buildNeighborList(x, x.size(), wide, narrow, nullptr, lists[0]);
+    for (int bins = 2; bins <= kMaxNeighborBinsPerRadius; ++bins)
+      buildNeighborList(x, x.size(), wide, narrow, all, CellGrid({0, 0, 0}, {0.1, 0.1, 0.05}, wide / bins),
+                        lists[bins - 1]);
+    std::size_t wrong = 0, pairs = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::set<std::int32_t> expected_wide, expected_narrow;
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        if (j == i) continue;
+        const double r2 = norm2(x[j] - x[i]);
+        if (r2 < wide * wide) expected_wide.insert(static_cast<std::int32_t>(j));
+        if (r2 < narrow * narrow) expected_narrow.insert(static_cast<std::int32_t>(j));
+      }
+      pairs += expected_wide.size();
+      for (const NeighborList &list : lists) {
+        const std::set<std::int32_t> found_wide(list.wide.index.begin() + list.wide.begin(i),
+                                                list.wide.index.begin() + list.wide.end(i));
+        const std::set<std::int32_t> found_narrow(list.narrow.index.begin() + list.narrow.begin(i),
+                                                  list.narrow.index.begin() + list.narrow.end(i));
+        wrong += (found_wide != expected_wide) + (found_narrow != expected_narrow);
+      }
     }
-    pairs += expected_wide.size();
-    for (const NeighborList *list : {&boxed, &gridded}) {
-      const std::set<std::int32_t> found_wide(list->wide.index.begin() + list->wide.begin(i),
-                                              list->wide.index.begin() + list->wide.end(i));
-      const std::set<std::int32_t> found_narrow(list->narrow.index.begin() + list->narrow.begin(i),
-                                                list->narrow.index.begin() + list->narrow.end(i));
-      wrong += (found_wide != expected_wide) + (found_narrow != expected_narrow);
-    }
+    INFO(pairs << " pairs within the wide radius, narrow radius " << narrow);
+    CHECK(pairs > 10 * x.size()); // the test has neighbours to find
+    CHECK(wrong == 0);
   }
-  INFO(pairs << " pairs within the wide radius");
-  CHECK(pairs > 10 * x.size()); // the test has neighbours to find
-  CHECK(wrong == 0);
+}
+
+TEST_CASE("search bins are about one particle spacing wide", "[neighbors]") {
+  const double l0 = 0.01;
+  CHECK(neighborBinsPerRadius(2.15 * l0, l0) == 2); // the default's 2.1 l0 plus the list's skin
+  CHECK(neighborBinsPerRadius(3.15 * l0, l0) == 3);
+  CHECK(neighborBinsPerRadius(4.06 * l0, l0) == 4); // the paper's 4.01 l0
+  CHECK(neighborBinsPerRadius(8.0 * l0, l0) == kMaxNeighborBinsPerRadius);
+  CHECK(neighborBinsPerRadius(1.2 * l0, l0) == 2);
 }
