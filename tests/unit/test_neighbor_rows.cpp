@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -33,35 +34,38 @@ TEST_CASE("CellGrid sorts a shuffled lattice into cell order, stably", "[order]"
 }
 
 TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[neighbors]") {
-  // a row of particles along x at l0 = 0.01: an Always (fluid) particle at x = 0, NearAlways
-  // (wall) particles at 0.01 .. 0.29; bins of re/n searched n bins out reach re + re/n along x,
-  // so with n = 2 to 4 the last particle with a row is within 1.5 re
-  const double re = 0.041;
+  // a row of particles along x at l0 = 0.01: an Always (fluid) particle at x = 0.15, NearAlways
+  // (wall) particles at 0.01 .. 0.29 on both sides of it; bins of re/n searched n bins out reach
+  // re + re/n along x, so with n = 2 to 4 the last particle with a row is within 1.5 re. The
+  // fluid sits at the edge of some walls' search runs (the first bin of a run counts too)
+  const double re = 0.041, fluid_x = 0.15;
   std::vector<Vec3> x;
   std::vector<RowRule> rules;
-  x.push_back({0, 0, 0});
-  rules.push_back(RowRule::Always);
   for (int i = 1; i < 30; ++i) {
     x.push_back({0.01 * i, 0, 0});
-    rules.push_back(RowRule::NearAlways);
+    rules.push_back(std::abs(0.01 * i - fluid_x) < 1e-9 ? RowRule::Always : RowRule::NearAlways);
   }
+  const std::size_t fluid = 14;
+  REQUIRE(rules[fluid] == RowRule::Always);
   std::vector<NeighborList> lists(4);
   buildNeighborList(x, x.size(), re, 0.021, rules, lists[0]);
   for (int bins = 2; bins <= kMaxNeighborBinsPerRadius; ++bins)
     buildNeighborList(x, x.size(), re, 0.021, rules, CellGrid({0, 0, 0}, {0.3, 0.01, 0.01}, re / bins),
                       lists[bins - 1]);
   for (const NeighborList &list : lists) {
-    CHECK(list.hasRow(0));
-    for (std::size_t i = 1; i < x.size(); ++i) {
+    CHECK(list.hasRow(fluid));
+    for (std::size_t i = 0; i < x.size(); ++i) {
       INFO("particle at x = " << x[i].x);
-      if (x[i].x < re) CHECK(list.hasRow(i)); // within reach of the fluid: always a row
-      if (x[i].x > 1.5 * re) CHECK_FALSE(list.hasRow(i)); // far away: dry, no row
+      const double distance = std::abs(x[i].x - fluid_x);
+      if (distance < re) CHECK(list.hasRow(i)); // within reach of the fluid: always a row
+      if (distance > 1.5 * re) CHECK_FALSE(list.hasRow(i)); // far away: dry, no row
       if (!list.hasRow(i)) CHECK(list.wide.end(i) == list.wide.begin(i));
     }
-    // the row of particle 1 holds its neighbours within re, the Always particle among them
-    const auto first = list.wide.index.begin() + list.wide.begin(1), last = list.wide.index.begin() + list.wide.end(1);
-    CHECK(std::find(first, last, 0) != last);
-    CHECK(list.wide.end(1) - list.wide.begin(1) == 5); // x = 0, 0.02, 0.03, 0.04, 0.05 (0.01 is itself)
+    // the row of the wall next to the fluid holds its neighbours within re, the fluid among them
+    const std::size_t next = fluid + 1;
+    const auto first = list.wide.index.begin() + list.wide.begin(next), last = list.wide.index.begin() + list.wide.end(next);
+    CHECK(std::find(first, last, static_cast<std::int32_t>(fluid)) != last);
+    CHECK(list.wide.end(next) - list.wide.begin(next) == 8); // 4 on each side within 0.041 (itself excluded)
   }
 }
 
