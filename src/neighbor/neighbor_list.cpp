@@ -12,7 +12,7 @@ namespace {
 
 /// Bins of r / n, searched n bins out, less the runs of bins that lie wholly beyond the radius:
 /// for n = 4, 9.6 r^3 of candidates for the sphere's 4.2 r^3, against 15.6 r^3 for n = 2 and
-/// 27 r^3 for 3^3 bins of r; fewer candidates, but more runs of bins (neighborBinsPerRadius).
+/// 27 r^3 for 3^3 bins of r; fewer candidates, but more runs of bins (kNeighborBinsPerRadius).
 constexpr int kMaxReach = kMaxNeighborBinsPerRadius;
 
 class CellBins {
@@ -137,10 +137,6 @@ private:
 };
 
 } // namespace
-
-int neighborBinsPerRadius(double radius, double spacing) {
-  return std::clamp(static_cast<int>(std::lround(radius / spacing)), 2, kMaxNeighborBinsPerRadius);
-}
 
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::function<bool(std::size_t)> &needs_row, NeighborList &out) {

@@ -20,12 +20,10 @@ namespace mps {
 /// of at least radius / kMaxNeighborBinsPerRadius).
 constexpr int kMaxNeighborBinsPerRadius = 4;
 
-/// Bins per search radius for particles about `spacing` apart: bins about one spacing wide, 2 to
-/// kMaxNeighborBinsPerRadius of them. Narrower bins prune more candidates beyond the radius, but
-/// below one particle a bin their runs cost more than the candidates they save (callgrind,
-/// docs/performance.md: at 2.15 l0, 2 bins take a third fewer instructions than 4; at 4.06 l0,
-/// 4 take a sixth fewer than 2).
-int neighborBinsPerRadius(double radius, double spacing);
+/// Bins per search radius of the step's grid (TimeStepper). Bins of r/2 at 2.1 l0 take a third
+/// fewer instructions, but they reach further for the wall row test (RowRule::NearAlways), which
+/// changed the coarse Faltinsen run beyond round-off (docs/performance.md, stop 22): kept at 4.
+constexpr int kNeighborBinsPerRadius = kMaxNeighborBinsPerRadius;
 
 /// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).
 struct NeighborRows {

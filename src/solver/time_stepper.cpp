@@ -31,9 +31,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
                       (config.mps.re_laplacian + config.skin) * config.spacing, comm.rank(), comm.size()),
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm),
       m_cell_grid(m_lattice.boundsLow(), m_lattice.boundsHigh(),
-                  (config.mps.re_laplacian + kNeighborListSkin) * config.spacing /
-                      neighborBinsPerRadius((config.mps.re_laplacian + kNeighborListSkin) * config.spacing,
-                                            config.spacing)),
+                  (config.mps.re_laplacian + kNeighborListSkin) * config.spacing / kNeighborBinsPerRadius),
       m_pressure(m_comm, m_operators) {
   m_dt = largestDt();
   m_previous_dt = m_dt;

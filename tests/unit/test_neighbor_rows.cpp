@@ -107,12 +107,3 @@ TEST_CASE("the pruned bin search finds exactly the pairs within each radius", "[
     CHECK(wrong == 0);
   }
 }
-
-TEST_CASE("search bins are about one particle spacing wide", "[neighbors]") {
-  const double l0 = 0.01;
-  CHECK(neighborBinsPerRadius(2.15 * l0, l0) == 2); // the default's 2.1 l0 plus the list's skin
-  CHECK(neighborBinsPerRadius(3.15 * l0, l0) == 3);
-  CHECK(neighborBinsPerRadius(4.06 * l0, l0) == 4); // the paper's 4.01 l0
-  CHECK(neighborBinsPerRadius(8.0 * l0, l0) == kMaxNeighborBinsPerRadius);
-  CHECK(neighborBinsPerRadius(1.2 * l0, l0) == 2);
-}
