@@ -13,7 +13,7 @@ namespace {
 /// Bins of r / n, searched n bins out, less the runs of bins that lie wholly beyond the radius:
 /// for n = 4, 9.6 r^3 of candidates for the sphere's 4.2 r^3, against 15.6 r^3 for n = 2 and
 /// 27 r^3 for 3^3 bins of r; fewer candidates, but more runs of bins (kNeighborBinsPerRadius).
-constexpr int kMaxReach = kMaxNeighborBinsPerRadius;
+constexpr int kMaxReach = kNeighborBinsPerRadius;
 
 class CellBins {
 public:
@@ -199,7 +199,7 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
                        double narrow_radius, const std::vector<RowRule> &rules, const CellGrid &grid,
                        NeighborList &out) {
   if (grid.cellSize() * kMaxReach < wide_radius * (1 - 1e-12))
-    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than the wide radius / kMaxNeighborBinsPerRadius");
+    throw std::invalid_argument("buildNeighborList: the grid's cells are narrower than the wide radius / kNeighborBinsPerRadius");
   const CellBins bins(positions, grid, wide_radius);
   buildRows(positions, owned_count, wide_radius, narrow_radius, rules, bins, out);
 }

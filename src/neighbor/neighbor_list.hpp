@@ -16,14 +16,12 @@
 
 namespace mps {
 
-/// The search bins a radius into at most this many cells (a CellGrid for the search needs cells
-/// of at least radius / kMaxNeighborBinsPerRadius).
-constexpr int kMaxNeighborBinsPerRadius = 4;
-
-/// Bins per search radius of the step's grid (TimeStepper). Bins of r/2 at 2.1 l0 take a third
-/// fewer instructions, but they reach further for the wall row test (RowRule::NearAlways), which
-/// changed the coarse Faltinsen run beyond round-off (docs/performance.md, stop 22): kept at 4.
-constexpr int kNeighborBinsPerRadius = kMaxNeighborBinsPerRadius;
+/// The step's grid bins a search radius into this many cells, and a CellGrid for the search needs
+/// cells of at least radius / kNeighborBinsPerRadius (coarser grids are searched fewer cells out).
+/// Bins of r/2 at 2.1 l0 take a third fewer instructions, but they reach further for the wall row
+/// test (RowRule::NearAlways), which changed the coarse Faltinsen run beyond round-off
+/// (docs/performance.md, stop 22): kept at 4.
+constexpr int kNeighborBinsPerRadius = 4;
 
 /// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).
 struct NeighborRows {
@@ -56,7 +54,7 @@ void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_cou
 /// The same with a rule per particle (owned and ghost: rules.size() == positions.size()).
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,
                        double narrow_radius, const std::vector<RowRule> &rules, NeighborList &out);
-/// The same, binned on `grid` (cells at least wide radius / kMaxNeighborBinsPerRadius; searched as many
+/// The same, binned on `grid` (cells at least wide radius / kNeighborBinsPerRadius; searched as many
 /// cells out as the radius needs): with the particles in the
 /// grid's cell order, every row lists its owned neighbours in nearly ascending index order.
 void buildNeighborList(const std::vector<Vec3> &positions, std::size_t owned_count, double wide_radius,

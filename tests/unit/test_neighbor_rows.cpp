@@ -49,7 +49,7 @@ TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[nei
   REQUIRE(rules[fluid] == RowRule::Always);
   std::vector<NeighborList> lists(4);
   buildNeighborList(x, x.size(), re, 0.021, rules, lists[0]);
-  for (int bins = 2; bins <= kMaxNeighborBinsPerRadius; ++bins)
+  for (int bins = 2; bins <= kNeighborBinsPerRadius; ++bins)
     buildNeighborList(x, x.size(), re, 0.021, rules, CellGrid({0, 0, 0}, {0.3, 0.01, 0.01}, re / bins),
                       lists[bins - 1]);
   for (const NeighborList &list : lists) {
@@ -81,7 +81,7 @@ TEST_CASE("the pruned bin search finds exactly the pairs within each radius", "[
   for (const double narrow : {0.0105, wide}) {
     std::vector<NeighborList> lists(4);
     buildNeighborList(x, x.size(), wide, narrow, nullptr, lists[0]);
-    for (int bins = 2; bins <= kMaxNeighborBinsPerRadius; ++bins)
+    for (int bins = 2; bins <= kNeighborBinsPerRadius; ++bins)
       buildNeighborList(x, x.size(), wide, narrow, all, CellGrid({0, 0, 0}, {0.1, 0.1, 0.05}, wide / bins),
                         lists[bins - 1]);
     std::size_t wrong = 0, pairs = 0;
