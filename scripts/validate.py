@@ -21,7 +21,9 @@ Metrics (JSON), per signal: the peak of every excitation period [k T, (k+1) T) a
 without the first period, the start-up); with a reference: the reference peaks, the error of each
 peak, the lag of the best cross-correlation within half a period (positive: the run is late), and
 the RMS difference over the compared window (both series averaged into 5 ms bins first, so that
-the SPHERIC min/max envelope and the particle noise do not dominate). For the linear case also the
+the SPHERIC min/max envelope and the particle noise do not dominate). For Faltinsen's gauge also
+each measured crest (the largest value within half a period either side) against the run's
+largest value within a quarter period of it. For the linear case also the
 amplitude and phase of the response at the forcing frequency (least-squares fit of a constant plus
 sine and cosine at omega and at omega_1, from 2 forcing periods on; it separates the two only over
 several beat periods, 2 pi / (omega_1 - omega) = 3.9 s for surge_linear_small) against the steady-state
@@ -35,7 +37,7 @@ import os
 
 import numpy as np
 from mpslosh_py import plots
-from mpslosh_py.metrics import (best_lag, envelope_rms_difference, fit_harmonics, peak_summary, period_peaks,
+from mpslosh_py.metrics import (best_lag, crests_against, envelope_rms_difference, fit_harmonics, peak_summary, period_peaks,
                                 rms_difference, running_mean, upward_crossing_period)
 from mpslosh_py.readers import excitation_omega, read_run
 from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
@@ -117,10 +119,11 @@ def faltinsen(data, config, ref_dir):
     comparison = reference_comparison(t, eta, t_ref, eta_ref, period, None, t0, t1)
     # the digitised points are sparse (about 17 per second): RMS at the reference points instead of bins
     comparison["rms_difference"] = float(np.sqrt(np.mean((np.interp(t_ref, t, eta) - eta_ref)[t_ref <= t1] ** 2)))
-    ref_peaks = peak_summary(t_ref, eta_ref, period)["peaks"]
-    comparison["reference_peaks"] = ref_peaks
+    comparison["reference_peaks"] = peak_summary(t_ref, eta_ref, period)["peaks"]
+    # crests about the measured ones, not per period window: the gauge beats (crests 1.1, 2.55,
+    # 4.0 s apart by more than T), so [2.6, 3.9) holds only crest 2's flank
+    comparison["crests"] = crests_against(t, eta, t_ref[t_ref >= t0], eta_ref[t_ref >= t0], period)
     run_peaks = peak_summary(t, eta, period)
-    comparison["peak_errors_m"] = [r["peak"] - q["peak"] for r, q in zip(run_peaks["peaks"], ref_peaks)]
     metrics = {"gauge_left_m": {**run_peaks, "reference": comparison}}
     curves = [("gauge left", "elevation above still water (m)", t, eta,
                (t_ref, eta_ref, "Faltinsen et al. 2000, digitised"))]

@@ -84,6 +84,34 @@ def high_frequency_rms(t, y, start, smoothing=0.1):
     return float(np.sqrt(np.mean((y[m] - smooth[m]) ** 2)))
 
 
+def centred_crests(t, y, period):
+    """(time, value) of every sample of y that is the largest within half a period on either side
+    (the first of equal ones), with that whole window inside the record. Unlike period_maxima, a
+    crest near k T is found once, whatever the phase: a window edge cannot pick a crest's flank."""
+    crests = []
+    for i in range(len(t)):
+        if t[i] - 0.5 * period < t[0] or t[i] + 0.5 * period > t[-1]:
+            continue
+        m = np.flatnonzero(np.abs(t - t[i]) <= 0.5 * period)
+        if m[int(np.argmax(y[m]))] == i:
+            crests.append((float(t[i]), float(y[i])))
+    return crests
+
+
+def crests_against(t, y, t_ref, y_ref, period):
+    """Each crest of the reference (centred_crests) against the run's largest sample within a
+    quarter period of it; the crests whose quarter-period window the run covers, as JSON rows."""
+    rows = []
+    for at, value in centred_crests(t_ref, y_ref, period):
+        m = np.abs(t - at) <= 0.25 * period
+        if at - 0.25 * period < t[0] or at + 0.25 * period > t[-1] or not m.any():
+            continue
+        k = int(np.argmax(y[m]))
+        rows.append({"reference_time_s": at, "reference_peak": value, "time_s": float(t[m][k]),
+                     "peak": float(y[m][k]), "relative_error": float(y[m][k] / value - 1.0) if value else None})
+    return rows
+
+
 def local_extrema(t, smooth, samples, pick):
     """Times and values of the samples of `smooth` that are the `pick` (np.max or np.min) of the
     samples // 2 samples on either side, at least `samples` from either end."""

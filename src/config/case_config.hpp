@@ -110,6 +110,7 @@ struct CaseConfig {
   ProbeMode probe_mode = ProbeMode::Wall;
   double probe_footprint = 0.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)
   double probe_radius = 0.0;    ///< l0; radius of the averaging sphere (probe_mode sphere)
+  double gauge_radius = 0.0;    ///< l0; radius of a wave gauge's column
   int progress_every = 0;    ///< steps; 0: about 100 lines per run
   bool energy_budget = false; ///< output.energy_budget: energy.csv and summary.json's energy_budget
 

@@ -305,6 +305,11 @@ void addOutput(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.probe_footprint; }));
   keys.push_back(bound(number("output.probe_radius", "l0", 2.1, positive(), "radius of a sphere probe's averaging sphere"),
                        [](auto &c) -> auto & { return c.probe_radius; }));
+  keys.push_back(bound(number("output.gauge_radius", "l0", 1.5, positive(),
+                              "radius of a wave gauge's vertical column: the gauge reads the top of the highest fluid "
+                              "particle in it; on a surface of slope s it reads high by up to radius times s, and "
+                              "within the radius of a wall it sees the run-up film on the wall"),
+                       [](auto &c) -> auto & { return c.gauge_radius; }));
   keys.push_back(bound(flag("output.energy_budget", false,
                             "write energy.csv: the fluid's mechanical energy in the tank frame and what each part "
                             "of the step changed (body force, viscosity, collisions, pressure, wall clamps, pressure "

@@ -73,7 +73,19 @@ std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
                     "last interior point instead of 1 (l0 = %.6g or %.6g m fits)",
                     side_name[d], m_side[d], n + misfit, "xyz"[d], m_side[d], 1 + misfit, m_side[d] / (n + 1),
                     m_side[d] / n);
-    notes.emplace_back(line);
+    std::string note = line;
+    const bool spans_side = m_fluid_lo[d] <= 0 && m_fluid_hi[d] >= m_side[d] * (1 - 1e-12);
+    if (d < 2 && spans_side) {
+      // n fluid columns fill a side of n + misfit l0: once the water spreads to the walls the
+      // still level is lower by depth * misfit / (n + misfit)
+      const double depth = m_fluid_hi[2] - m_fluid_lo[2];
+      std::snprintf(line, sizeof line,
+                    "; the fluid spans it with %d columns, %.1f %% less water than the side holds: the still level "
+                    "settles about %.3g m lower",
+                    n, 100.0 * misfit / (n + misfit), depth * misfit / (n + misfit));
+      note += line;
+    }
+    notes.push_back(note);
   }
   for (int d = 0; d < 3; ++d) {
     const double shortfall = fluidShortfall(d);

@@ -3,7 +3,8 @@
 //
 // A gauge reads the free-surface height above the tank bottom at (x, y), along the tank's z axis:
 //     eta = max { z_i : fluid particle i with (x_i - x)^2 + (y_i - y)^2 < R^2 } + l0 / 2,
-// the top of the highest fluid particle in a vertical column of radius R = 1.5 l0 (a particle
+// the top of the highest fluid particle in a vertical column of radius R = output.gauge_radius l0
+// (default 1.5; a particle
 // stands for a cube of side l0, so its top is l0/2 above its centre). A column without fluid
 // reads 0 (dry bottom).
 // Accuracy: exact for the still lattice block (top particle centres at d - l0/2). In motion the
@@ -25,8 +26,8 @@ class WaveGauges {
 public:
   /// \param gauges the case's gauges
   /// \param spacing l0 (m)
-  /// \param column_radius R in units of l0 (1.5)
-  WaveGauges(const std::vector<Gauge> &gauges, double spacing, double column_radius = 1.5);
+  /// \param column_radius R in units of l0 (output.gauge_radius)
+  WaveGauges(const std::vector<Gauge> &gauges, double spacing, double column_radius);
 
   std::size_t count() const { return m_gauges.size(); }
 

@@ -380,7 +380,7 @@ public:
       : m_config(config), m_comm(comm), m_started(MPI_Wtime()), m_stepper(config, comm),
         m_probes(config.probes, ProbeSettings{config.probe_mode, config.probe_footprint * config.spacing,
                                               config.probe_radius * config.spacing, config.tank_size}),
-        m_gauges(config.gauges, config.spacing),
+        m_gauges(config.gauges, config.spacing, config.gauge_radius),
         m_fields(selectFields(config.output_fields)) {
     m_totals.fluid = m_stepper.globalCount(ParticleKind::Fluid);
     m_totals.wall = m_stepper.globalCount(ParticleKind::Wall);

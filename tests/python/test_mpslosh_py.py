@@ -162,6 +162,24 @@ def test_period_peaks_of_a_sine():
     assert math.isnan(metrics.mean_period_peak(t[:1000], y[:1000], T))  # no period after the first
 
 
+def test_crests_centred_on_the_reference_not_on_period_windows():
+    # crests 1.45 s apart, the period windows 1.3 s (Faltinsen's gauge beats): crest 3 at 4.0 s
+    # lies beyond [2.6, 3.9), whose largest sample is crest 2's falling flank at 2.6 s
+    T, dt = 1.3, 0.002
+    t = np.arange(0, 5.0, dt)
+    y = 0.1 * np.cos(2 * math.pi * (t - 1.1) / 1.45)
+    crests = metrics.centred_crests(t, y, T)
+    assert np.allclose([c[0] for c in crests], [1.1, 2.55, 4.0], atol=dt), crests
+    windowed = [m[1] for m in metrics.period_maxima(t, y, T)]
+    assert near(windowed[2], 2.6, dt), windowed  # the flank the centred crests avoid
+    run = 0.12 * np.cos(2 * math.pi * (t - 1.15) / 1.45)  # 0.05 s late, 20 % high
+    rows = metrics.crests_against(t, run, t[::25], y[::25], T)  # a sparse reference, as digitised
+    assert len(rows) == 3, rows
+    for row in rows:
+        assert near(row["time_s"] - row["reference_time_s"], 0.05, 2 * dt), row
+        assert near(row["relative_error"], 0.2, 0.005), row
+
+
 def test_mean_half_range_and_high_frequency_rms():
     T, dt = 1.4, 0.002
     t = np.arange(0, 8, dt)

@@ -67,6 +67,9 @@ TEST_CASE("sides that are no whole multiple of l0 give their misfit and a note e
   CHECK(notes[0].find("each wall layer along x is 1.35 l0 from the nearest interior point") != std::string::npos);
   CHECK(notes[0].find("l0 = 0.0230769 or 0.0236842 m fits") != std::string::npos);
   CHECK(notes[1].find("tank width 0.62 m") != std::string::npos);
+  // the fluid block spans x and y: 26 columns in 26.67 l0, 2.5 % less water, 0.093 m x 2.5 % lower
+  CHECK(notes[1].find("2.5 % less water than the side holds: the still level settles about 0.00233 m lower") !=
+        std::string::npos);
   CHECK(notes[2].find("beyond z = 0.508 m is 1.85 l0 from the last interior point") != std::string::npos);
 }
 

@@ -18,7 +18,7 @@ TEST_CASE("a still block reads its height at every gauge, walls and corners incl
   for (double depth : {0.1, 0.095}) { // 0.095 holds 9 whole layers of l0 = 0.01: the block is 0.09 high
     const CaseConfig c = smallTank(0.01, depth);
     const ParticleSet particles = tankParticles(c);
-    const WaveGauges gauges(threeGauges(), c.spacing);
+    const WaveGauges gauges(threeGauges(), c.spacing, 1.5);
     const double height = std::floor(depth / c.spacing + 1e-9) * c.spacing;
     for (double eta : gauges.sample(particles, comm)) CHECK(eta == Approx(height).margin(1e-12));
   }
@@ -28,7 +28,7 @@ TEST_CASE("a gauge sees the highest fluid particle within 1.5 l0 of its axis, an
   const Communicator comm;
   const CaseConfig c = smallTank(0.01, 0.1);
   ParticleSet particles = tankParticles(c);
-  const WaveGauges gauges({{"near", 0.2, 0.1}, {"far", 0.1, 0.1}}, c.spacing);
+  const WaveGauges gauges({{"near", 0.2, 0.1}, {"far", 0.1, 0.1}}, c.spacing, 1.5);
   // raise the top particle at (0.205, 0.105): 0.7 l0 from "near", 10 l0 from "far"
   for (std::size_t i = 0; i < particles.ownedCount(); ++i) {
     Vec3 &x = particles.position()[i];
@@ -39,6 +39,11 @@ TEST_CASE("a gauge sees the highest fluid particle within 1.5 l0 of its axis, an
   const std::vector<double> eta = gauges.sample(particles, comm);
   CHECK(eta[0] == Approx(0.13));
   CHECK(eta[1] == Approx(0.1));
+  // a gauge on the axis of the next column, 1 l0 from the raised particle: output.gauge_radius 1.5
+  // sees it, 0.5 sees only its own column
+  const std::vector<Gauge> beside{{"beside", 0.195, 0.105}};
+  CHECK(WaveGauges(beside, c.spacing, 1.5).sample(particles, comm)[0] == Approx(0.13));
+  CHECK(WaveGauges(beside, c.spacing, 0.5).sample(particles, comm)[0] == Approx(0.1));
 }
 
 TEST_CASE("a gauge over a dry bottom reads 0", "[gauges]") {
@@ -46,7 +51,7 @@ TEST_CASE("a gauge over a dry bottom reads 0", "[gauges]") {
   CaseConfig c = smallTank(0.01, 0.1);
   c.fluid_hi.x = 0.2; // water in the left half only
   const ParticleSet particles = tankParticles(c);
-  const WaveGauges gauges({{"wet", 0.1, 0.1}, {"dry", 0.3, 0.1}}, c.spacing);
+  const WaveGauges gauges({{"wet", 0.1, 0.1}, {"dry", 0.3, 0.1}}, c.spacing, 1.5);
   const std::vector<double> eta = gauges.sample(particles, comm);
   CHECK(eta[0] == Approx(0.1));
   CHECK(eta[1] == 0.0);
