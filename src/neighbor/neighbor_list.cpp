@@ -95,21 +95,34 @@ public:
     }
   }
 
-  /// Per bin: how many bins up to it along its x line (inclusive) hold a particle whose rule is
-  /// `rule`, so that a run of bins [x0, x1] holds one if count(x1) - count(x0 - 1) > 0.
-  std::vector<std::int32_t> lineCountsHolding(const std::vector<RowRule> &rules, RowRule rule) const {
-    std::vector<std::int32_t> count(m_start.size() - 1, 0);
+  /// Where the particles whose rule is `rule` lie, for anyNear: per bin, how many bins up to it
+  /// along its x line (inclusive) hold one (`line`: a run of bins [x0, x1] holds one if
+  /// line(x1) - line(x0 - 1) > 0), and the same summed over y and z too (`volume`, a summed-volume
+  /// table: a box of bins in 8 look-ups).
+  struct Holding {
+    std::vector<std::int32_t> line, volume;
+  };
+  Holding binsHolding(const std::vector<RowRule> &rules, RowRule rule) const {
+    Holding h;
+    h.line.assign(m_start.size() - 1, 0);
     for (std::size_t i = 0; i < rules.size(); ++i)
-      if (rules[i] == rule) count[m_cell_of[i]] = 1;
-    for (std::size_t line = 0; line < count.size(); line += static_cast<std::size_t>(m_dims[0]))
-      for (int x = 1; x < m_dims[0]; ++x) count[line + x] += count[line + x - 1];
-    return count;
+      if (rules[i] == rule) h.line[m_cell_of[i]] = 1;
+    const std::size_t nx = static_cast<std::size_t>(m_dims[0]), plane = nx * static_cast<std::size_t>(m_dims[1]);
+    for (std::size_t line = 0; line < h.line.size(); line += nx)
+      for (std::size_t x = 1; x < nx; ++x) h.line[line + x] += h.line[line + x - 1];
+    h.volume = h.line;
+    for (std::size_t z = 0; z < static_cast<std::size_t>(m_dims[2]); ++z)
+      for (std::size_t k = z * plane + nx; k < (z + 1) * plane; ++k) h.volume[k] += h.volume[k - nx];
+    for (std::size_t k = plane; k < h.volume.size(); ++k) h.volume[k] += h.volume[k - plane];
+    return h;
   }
 
-  /// True when a bin that forEachNear(c) visits holds one of the particles `line_counts` counts
-  /// (lineCountsHolding): one look-up per run of bins instead of one per bin.
-  bool anyNear(const std::array<int, 3> &c, const std::vector<std::int32_t> &line_counts) const {
+  /// True when a bin that forEachNear(c) visits holds one of the particles `holding` counts:
+  /// none in the cube of bins around c (8 look-ups) settles most, else one look-up per run of bins.
+  bool anyNear(const std::array<int, 3> &c, const Holding &holding) const {
     const int reach = m_reach;
+    if (countInBox(holding.volume, {c[0] - reach, c[1] - reach, c[2] - reach}, {c[0] + reach, c[1] + reach, c[2] + reach}) == 0)
+      return false; // the runs lie inside the cube
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
       if (z < 0 || z >= m_dims[2]) continue;
@@ -117,11 +130,26 @@ public:
         const int y = c[1] + dy, xr = m_x_reach[dz + kMaxReach][dy + kMaxReach];
         if (y < 0 || y >= m_dims[1] || xr < 0) continue;
         const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
-        const std::int32_t before = x0 > 0 ? line_counts[flat({x0 - 1, y, z})] : 0;
-        if (line_counts[flat({x1, y, z})] > before) return true;
+        const std::int32_t before = x0 > 0 ? holding.line[flat({x0 - 1, y, z})] : 0;
+        if (holding.line[flat({x1, y, z})] > before) return true;
       }
     }
     return false;
+  }
+
+  /// Particles counted in the bins [lo, hi] (clipped to the grid), from a summed-volume table.
+  std::int32_t countInBox(const std::vector<std::int32_t> &volume, std::array<int, 3> lo, std::array<int, 3> hi) const {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::max(lo[d], 0);
+      hi[d] = std::min(hi[d], m_dims[d] - 1);
+      if (lo[d] > hi[d]) return 0;
+    }
+    const auto at = [&](int x, int y, int z) -> std::int32_t {
+      return x < 0 || y < 0 || z < 0 ? 0 : volume[flat({x, y, z})];
+    };
+    const int x0 = lo[0] - 1, y0 = lo[1] - 1, z0 = lo[2] - 1, x1 = hi[0], y1 = hi[1], z1 = hi[2];
+    return at(x1, y1, z1) - at(x0, y1, z1) - at(x1, y0, z1) - at(x1, y1, z0) + at(x0, y0, z1) + at(x0, y1, z0) +
+           at(x1, y0, z0) - at(x0, y0, z0);
   }
 
 private:
@@ -151,9 +179,9 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
   if (positions.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw std::runtime_error("buildNeighborList: more particles on one rank than 32-bit indices hold");
   if (rules.size() != positions.size()) throw std::invalid_argument("buildNeighborList: one rule per position");
-  const std::vector<std::int32_t> anchored = bins.lineCountsHolding(rules, RowRule::Always);
+  const CellBins::Holding anchored = bins.binsHolding(rules, RowRule::Always);
   const double wide2 = wide_radius * wide_radius, narrow2 = narrow_radius * narrow_radius;
-  NeighborRows &wide = out.wide, &narrow = out.narrow;
+  NeighborRows &wide = out.wide, &narrow = out.narrow_rows;
   wide.offset.assign(1, 0);
   narrow.offset.assign(1, 0);
   out.has_row.assign(owned_count, 0);
@@ -181,9 +209,10 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
     wide.offset.push_back(static_cast<std::int64_t>(wide.index.size()));
     if (!same) narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
   }
+  out.narrow_is_wide = same;
   if (same) {
-    narrow.offset = wide.offset;
-    narrow.index = wide.index;
+    narrow.offset.assign(1, 0); // the last build's narrow rows, if the radii differed then
+    narrow.index = {};
   }
 }
 

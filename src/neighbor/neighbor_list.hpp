@@ -33,10 +33,13 @@ struct NeighborRows {
 };
 
 struct NeighborList {
-  NeighborRows wide;   ///< |r_ij| < wide radius (Laplacian)
-  NeighborRows narrow; ///< |r_ij| < narrow radius (number density, gradient, divergence)
+  NeighborRows wide;         ///< |r_ij| < wide radius (Laplacian)
+  NeighborRows narrow_rows;  ///< |r_ij| < narrow radius, when it is below the wide one
+  bool narrow_is_wide = false; ///< equal radii (the default's 2.1 l0 for both): one list, not a copy
   std::vector<std::uint8_t> has_row; ///< per owned particle: 1 where its rows were built
 
+  /// |r_ij| < narrow radius (number density, gradient, divergence)
+  const NeighborRows &narrow() const { return narrow_is_wide ? wide : narrow_rows; }
   bool hasRow(std::size_t i) const { return has_row[i] != 0; }
 };
 

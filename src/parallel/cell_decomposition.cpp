@@ -18,15 +18,6 @@ CellDecomposition::CellDecomposition(const Vec3 &lo, const Vec3 &hi, double min_
   findNeighborRanks();
 }
 
-std::size_t CellDecomposition::cellOf(const Vec3 &p) const {
-  std::array<int, 3> c{};
-  for (int d = 0; d < 3; ++d) {
-    const double f = std::floor((p[d] - m_lo[d]) / m_width[d]);
-    c[d] = std::isfinite(f) ? std::clamp(static_cast<int>(std::clamp(f, -1.0, 1e9)), 0, m_dims[d] - 1) : 0;
-  }
-  return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
-}
-
 void CellDecomposition::assignOwners(std::vector<int> owner) {
   if (owner.size() != m_owner.size()) throw std::invalid_argument("assignOwners: one owner per cell");
   m_owner = std::move(owner);

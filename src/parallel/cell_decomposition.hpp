@@ -7,6 +7,7 @@
 //
 // The owner map comes from a partitioner (parallel/cell_partition.hpp) through LoadBalancer,
 // which makes sure every rank holds the same map.
+#include "core/cell_index.hpp"
 #include "core/vec3.hpp"
 
 #include <array>
@@ -22,7 +23,13 @@ public:
 
   std::size_t cellCount() const { return m_owner.size(); }
   const std::array<int, 3> &dims() const { return m_dims; }
-  std::size_t cellOf(const Vec3 &p) const; ///< positions outside the box map to the nearest cell
+  /// positions outside the box map to the nearest cell
+  std::size_t cellOf(const Vec3 &p) const {
+    const std::size_t x = cellIndexAlong(p.x - m_lo.x, m_width.x, m_dims[0]);
+    const std::size_t y = cellIndexAlong(p.y - m_lo.y, m_width.y, m_dims[1]);
+    const std::size_t z = cellIndexAlong(p.z - m_lo.z, m_width.z, m_dims[2]);
+    return (z * m_dims[1] + y) * m_dims[0] + x;
+  }
   int ownerOf(const Vec3 &p) const { return m_owner[cellOf(p)]; }
   int ownerOfCell(std::size_t cell) const { return m_owner[cell]; }
   const std::vector<int> &owners() const { return m_owner; }

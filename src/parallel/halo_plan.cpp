@@ -21,7 +21,7 @@ void HaloPlan::build(const std::vector<Vec3> &positions, std::size_t owned_count
   m_neighbors = m_decomposition.neighborRanks();
   const std::size_t nn = m_neighbors.size();
   m_exports.assign(nn, {});
-  for (std::size_t i = 0; i < owned_count; ++i) {
+  for (std::size_t i = 0; i < owned_count && nn > 0; ++i) { // a rank without neighbours sends none
     for (int r : m_decomposition.foreignOwnersOf(m_decomposition.cellOf(positions[i]))) {
       const auto it = std::lower_bound(m_neighbors.begin(), m_neighbors.end(), r);
       if (it == m_neighbors.end() || *it != r) continue; // cell of a non-neighbour: particle left our cells

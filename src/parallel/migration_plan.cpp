@@ -35,6 +35,7 @@ void MigrationPlan::build(const std::vector<Vec3> &positions, std::size_t owned_
 
 std::vector<int> MigrationPlan::destinations(const std::vector<Vec3> &positions) const {
   std::vector<int> destination(m_owned, -1);
+  if (m_comm.size() == 1) return destination; // one rank owns every cell
   for (std::size_t i = 0; i < m_owned; ++i) {
     const int owner = m_decomposition.ownerOf(positions[i]);
     if (owner != m_comm.rank()) destination[i] = owner;

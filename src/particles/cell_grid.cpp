@@ -12,15 +12,6 @@ CellGrid::CellGrid(const Vec3 &low, const Vec3 &high, double cell_size) : m_low(
     m_dims[d] = std::max(1, static_cast<int>(std::floor((high[d] - low[d]) / cell_size)) + 1);
 }
 
-std::array<int, 3> CellGrid::cellOf(const Vec3 &p) const {
-  std::array<int, 3> c{};
-  for (int d = 0; d < 3; ++d) {
-    const double f = std::floor((p[d] - m_low[d]) / m_cell_size);
-    c[d] = std::isfinite(f) ? static_cast<int>(std::clamp(f, 0.0, m_dims[d] - 1.0)) : 0;
-  }
-  return c;
-}
-
 std::vector<std::int32_t> CellGrid::permutation(const std::vector<Vec3> &positions, std::size_t count) const {
   // counting sort by cell: linear, and stable
   std::vector<std::size_t> cell(count);

@@ -6,6 +6,7 @@
 // no sorting, and the particles a search visits together lie together in memory. Walls and
 // dummies do not move: once sorted they keep their relative order, so a wall layout changes
 // only when the set of walls on a rank does.
+#include "core/cell_index.hpp"
 #include "core/vec3.hpp"
 
 #include <array>
@@ -21,7 +22,10 @@ public:
 
   double cellSize() const { return m_cell_size; }
   const std::array<int, 3> &dims() const { return m_dims; }
-  std::array<int, 3> cellOf(const Vec3 &p) const;
+  std::array<int, 3> cellOf(const Vec3 &p) const {
+    return {cellIndexAlong(p.x - m_low.x, m_cell_size, m_dims[0]), cellIndexAlong(p.y - m_low.y, m_cell_size, m_dims[1]),
+            cellIndexAlong(p.z - m_low.z, m_cell_size, m_dims[2])};
+  }
   std::size_t flat(const std::array<int, 3> &c) const {
     return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
   }

@@ -277,7 +277,7 @@ PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, cons
   emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_wide_rows);
   PetscCall(createMatrix(m_wide_rows, m_matrix));
   if (m_amg_narrow) {
-    emitRows(particles, lists.narrow, m_narrow_laplacian.laplacianWeight(), m_narrow_laplacian.laplacianScale(),
+    emitRows(particles, lists.narrow(), m_narrow_laplacian.laplacianWeight(), m_narrow_laplacian.laplacianScale(),
              m_narrow_rows);
     PetscCall(createMatrix(m_narrow_rows, m_preconditioning_matrix));
   }

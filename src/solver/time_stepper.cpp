@@ -370,7 +370,7 @@ double TimeStepper::resolveCollisions() {
   long collisions = 0;
   for (std::size_t i = 0; i < owned; ++i)
     if (m_particles.isFluid(i))
-      collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow, i, m_collision,
+      collisions += m_operators.collisionChange(x, u, m_particles.kind(), m_neighbors.narrow(), i, m_collision,
                                                 m_collision_change[i]);
   m_collisions = m_comm.sum(static_cast<std::int64_t>(collisions));
   if (m_collisions == 0) return 0.0;
@@ -414,14 +414,14 @@ void TimeStepper::detectFreeSurface() {
   std::fill(surface.begin(), surface.end(), 0);
   for (std::size_t i = 0; i < owned; ++i) // fluid first: the walls mirror their states
     if (m_particles.isFluid(i)) {
-      const SurfaceState s = classifyFluid(m_operators, m_surface, x, kind, m_neighbors.narrow, i, m_config.tank_size);
+      const SurfaceState s = classifyFluid(m_operators, m_surface, x, kind, m_neighbors.narrow(), i, m_config.tank_size);
       n[i] = s.number_density;
       surface[i] = s.surface;
     }
   m_halo.gather(surface);
   for (std::size_t i = 0; i < owned; ++i)
     if (kind[i] == ParticleKind::Wall) {
-      const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow, m_neighbors.wide, i,
+      const SurfaceState s = classifyWall(m_operators, x, kind, surface, m_neighbors.narrow(), m_neighbors.wide, i,
                                             m_config.tank_size);
       n[i] = s.number_density;
       surface[i] = wallSurfaceFlag(s, completesRows(m_config.mps.surface_condition));
@@ -449,7 +449,7 @@ PressureSolveReport TimeStepper::solvePressure() {
     // (a = f at walls and dummies), less the known share of eq. (6): dummies (the Neumann extrapolation), surface neighbours
     // (the Dirichlet pressure) and, with mps.surface_condition completed or half_layer, the
     // neighbours the row lacks beyond the free surface
-    m_rhs[i] = source(m_operators.divergence(x, m_source_rate, m_neighbors.narrow, i), n[i]) -
+    m_rhs[i] = source(m_operators.divergence(x, m_source_rate, m_neighbors.narrow(), i), n[i]) -
                m_operators.knownLaplacian(x, p, m_particles.kind(), m_particles.surface(), m_neighbors.wide, i,
                                           m_dummy_gradient[i], complete_rows);
   }
@@ -484,7 +484,7 @@ void TimeStepper::setSurfacePressure() {
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (surface[i])
       p[i] = m_particles.isFluid(i) ? halfLayerPressure(m_dummy_gradient[i],
-                                                        surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i,
+                                                        surfaceNormal(m_operators, x, kind, m_neighbors.narrow(), i,
                                                                       m_config.tank_size),
                                                         m_config.spacing)
                                     : 0.0;
@@ -535,7 +535,7 @@ void TimeStepper::correct() {
   gradient.assign(m_particles.ownedCount(), Vec3{});
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (m_particles.isFluid(i))
-      gradient[i] = m_operators.pressureGradient(x, m_particles.pressure(), m_particles.kind(), m_neighbors.narrow, i,
+      gradient[i] = m_operators.pressureGradient(x, m_particles.pressure(), m_particles.kind(), m_neighbors.narrow(), i,
                                                  m_dummy_gradient[i]);
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.isFluid(i)) continue;
@@ -559,11 +559,11 @@ void TimeStepper::shiftParticles() {
   const auto &kind = m_particles.kind();
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
-    const bool surface = nearFreeSurface(kind, m_particles.surface(), m_neighbors.narrow, i);
-    const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size) : Vec3{};
-    const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow, i, m_config.tank_size);
+    const bool surface = nearFreeSurface(kind, m_particles.surface(), m_neighbors.narrow(), i);
+    const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow(), i, m_config.tank_size) : Vec3{};
+    const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow(), i, m_config.tank_size);
     m_shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);
-    m_shift_velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow, i, m_shift[i]);
+    m_shift_velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow(), i, m_shift[i]);
   }
   for (std::size_t i = 0; i < owned; ++i) { // after every gradient: they read the unshifted positions
     x[i] += m_shift[i];
@@ -613,7 +613,7 @@ void TimeStepper::keepUnclampedCorrection() {
     if (m_particles.isFluid(i))
       m_unclamped_change[i] = (-m_dt / m_config.density) * m_operators.pressureGradient(x, m_unclamped_pressure,
                                                                                           m_particles.kind(),
-                                                                                          m_neighbors.narrow, i,
+                                                                                          m_neighbors.narrow(), i,
                                                                                           m_dummy_gradient[i]);
 }
 

@@ -62,12 +62,12 @@ inline void classifyAll(ParticleSet &particles, const MpsOperators &ops, const N
   auto &surface = particles.surface();
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.isFluid(i))
-      surface[i] = classifyFluid(ops, defaultSurfaceCriterion(), particles.position(), particles.kind(), list.narrow, i,
+      surface[i] = classifyFluid(ops, defaultSurfaceCriterion(), particles.position(), particles.kind(), list.narrow(), i,
                                  tank_size).surface;
   for (std::size_t i = 0; i < particles.ownedCount(); ++i)
     if (particles.kind()[i] == ParticleKind::Wall) {
       const SurfaceState s =
-          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow, list.wide, i, tank_size);
+          classifyWall(ops, particles.position(), particles.kind(), surface, list.narrow(), list.wide, i, tank_size);
       surface[i] = wallSurfaceFlag(s, complete_rows);
     }
 }

@@ -73,7 +73,7 @@ TEST_CASE("gradient of a linear field is exact in the interior, every form", "[g
   for (GradientForm form : {GradientForm::Conservative, GradientForm::Minimum, GradientForm::Corrected,
                             GradientForm::CorrectedMinimum}) {
     const MpsOperators ops(l0, re_g, re_l, form);
-    const Vec3 g = ops.pressureGradient(x, p, kind, list.narrow, c, Vec3{});
+    const Vec3 g = ops.pressureGradient(x, p, kind, list.narrow(), c, Vec3{});
     CHECK(g.x == Approx(3000.0).epsilon(1e-9));
     CHECK(g.y == Approx(-2000.0).epsilon(1e-9));
     CHECK(g.z == Approx(500.0).epsilon(1e-9));
@@ -89,7 +89,7 @@ TEST_CASE("divergence of a linear velocity field is its trace", "[divergence]") 
   std::vector<Vec3> u(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
     u[i] = {2 * x[i].x + x[i].y, -0.5 * x[i].y + 4 * x[i].z, 1.5 * x[i].z - x[i].x};
-  CHECK(ops.divergence(x, u, list.narrow, c) == Approx(3.0).epsilon(1e-9));
+  CHECK(ops.divergence(x, u, list.narrow(), c) == Approx(3.0).epsilon(1e-9));
 }
 
 TEST_CASE("number density of an interior lattice point is n0; asymmetry vanishes", "[density]") {
@@ -98,8 +98,8 @@ TEST_CASE("number density of an interior lattice point is n0; asymmetry vanishes
   const auto &list = block.list;
   const auto &ops = block.ops;
   const std::size_t c = block.c;
-  CHECK(ops.numberDensity(x, list.narrow, c) == Approx(ops.reference().n0_gradient).epsilon(1e-12));
-  CHECK(norm(ops.asymmetry(x, list.narrow, c)) < 1e-9);
+  CHECK(ops.numberDensity(x, list.narrow(), c) == Approx(ops.reference().n0_gradient).epsilon(1e-12));
+  CHECK(norm(ops.asymmetry(x, list.narrow(), c)) < 1e-9);
 }
 
 TEST_CASE("collision model removes the approaching part of the relative velocity", "[collision]") {
@@ -110,12 +110,12 @@ TEST_CASE("collision model removes the approaching part of the relative velocity
   const MpsOperators ops(l0, re_g, re_l);
   const CollisionModel model{0.5 * l0, 0.2};
   Vec3 change;
-  REQUIRE(ops.collisionChange(x, u, kind, list.narrow, 0, model, change) == 1);
+  REQUIRE(ops.collisionChange(x, u, kind, list.narrow(), 0, model, change) == 1);
   // closing speed 2 m/s along x; each particle takes half of (1 + e) * 2
   CHECK(change.x == Approx(-1.2));
   CHECK(change.y == 0.0);
   u[1] = {2.0, 0, 0}; // separating: no change
-  CHECK(ops.collisionChange(x, u, kind, list.narrow, 0, model, change) == 0);
+  CHECK(ops.collisionChange(x, u, kind, list.narrow(), 0, model, change) == 0);
 }
 
 TEST_CASE("on a disordered particle set only the corrected gradient is exact for a linear field", "[gradient]") {
@@ -135,9 +135,9 @@ TEST_CASE("on a disordered particle set only the corrected gradient is exact for
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (norm(x[i] - x[c]) > 1.5 * l0) continue; // interior points: full neighbourhoods
     const Vec3 corrected =
-        MpsOperators(l0, re_g, re_l, GradientForm::Corrected).pressureGradient(x, p, kind, list.narrow, i, Vec3{});
+        MpsOperators(l0, re_g, re_l, GradientForm::Corrected).pressureGradient(x, p, kind, list.narrow(), i, Vec3{});
     const Vec3 paper =
-        MpsOperators(l0, re_g, re_l, GradientForm::Conservative).pressureGradient(x, p, kind, list.narrow, i, Vec3{});
+        MpsOperators(l0, re_g, re_l, GradientForm::Conservative).pressureGradient(x, p, kind, list.narrow(), i, Vec3{});
     corrected_error = std::max(corrected_error, norm(corrected - exact) / norm(exact));
     paper_error = std::max(paper_error, norm(paper - exact) / norm(exact));
   }
@@ -152,7 +152,7 @@ TEST_CASE("the corrected gradient is exact on the regular lattice too", "[gradie
   for (std::size_t i = 0; i < block.x.size(); ++i) p[i] = 200 * block.x[i].x + 700 * block.x[i].z;
   const std::vector<ParticleKind> kind(block.x.size(), ParticleKind::Fluid);
   const Vec3 g = MpsOperators(l0, re_g, re_l, GradientForm::Corrected)
-                     .pressureGradient(block.x, p, kind, block.list.narrow, block.c, Vec3{});
+                     .pressureGradient(block.x, p, kind, block.list.narrow(), block.c, Vec3{});
   CHECK(g.x == Approx(200.0).epsilon(1e-10));
   CHECK(g.y == Approx(0.0).margin(1e-8));
   CHECK(g.z == Approx(700.0).epsilon(1e-10));
@@ -175,8 +175,8 @@ TEST_CASE("the corrected gradient leaves out wall particles out of the water", "
   const Vec3 hydrostatic{0, 0, -rho_g};
   for (GradientForm form : {GradientForm::Corrected, GradientForm::CorrectedMinimum}) {
     const MpsOperators ops(l0, re_g, re_l, form);
-    const Vec3 left_out = ops.pressureGradient(block.x, p, dry, block.list.narrow, block.c, hydrostatic);
-    const Vec3 taken_in = ops.pressureGradient(block.x, p, as_fluid, block.list.narrow, block.c, hydrostatic);
+    const Vec3 left_out = ops.pressureGradient(block.x, p, dry, block.list.narrow(), block.c, hydrostatic);
+    const Vec3 taken_in = ops.pressureGradient(block.x, p, as_fluid, block.list.narrow(), block.c, hydrostatic);
     INFO("form " << static_cast<int>(form) << ": left out " << left_out.z << ", taken in " << taken_in.z << " Pa/m");
     CHECK(norm(left_out - hydrostatic) < 1e-8 * rho_g);
     CHECK(norm(taken_in - hydrostatic) > 0.05 * rho_g);
@@ -203,8 +203,8 @@ TEST_CASE("the corrected gradients read a wall particle without pressure as a du
   const Vec3 hydrostatic{0, 0, -rho_g};
   for (GradientForm form : {GradientForm::Corrected, GradientForm::CorrectedMinimum}) {
     const MpsOperators ops(l0, re_g, re_l, form);
-    const Vec3 read = ops.pressureGradient(block.x, unknown, kind, block.list.narrow, block.c, hydrostatic);
-    const Vec3 reference = ops.pressureGradient(block.x, held, kind, block.list.narrow, block.c, hydrostatic);
+    const Vec3 read = ops.pressureGradient(block.x, unknown, kind, block.list.narrow(), block.c, hydrostatic);
+    const Vec3 reference = ops.pressureGradient(block.x, held, kind, block.list.narrow(), block.c, hydrostatic);
     INFO("form " << static_cast<int>(form) << ": read " << read.z << ", held " << reference.z << " Pa/m");
     CHECK(norm(read - reference) < 1e-8 * rho_g);
   }
@@ -228,11 +228,11 @@ TEST_CASE("a repulsion within l0 or of the Wendland shape does not push a sheare
   const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
   const Vec3 hydrostatic{0, 0, -rho_g};
   const Vec3 whole_row = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum)
-                             .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+                             .pressureGradient(x, p, kind, list.narrow(), block.c, hydrostatic);
   const Vec3 within_l0 = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, l0)
-                             .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+                             .pressureGradient(x, p, kind, list.narrow(), block.c, hydrostatic);
   const Vec3 wendland = MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, 0.0, RepulsionShape::Wendland)
-                            .pressureGradient(x, p, kind, list.narrow, block.c, hydrostatic);
+                            .pressureGradient(x, p, kind, list.narrow(), block.c, hydrostatic);
   INFO("x component: whole row " << whole_row.x << ", within l0 " << within_l0.x << ", Wendland " << wendland.x
                                  << " Pa/m");
   CHECK(-whole_row.x > 0.01 * rho_g); // the acceleration -grad P / rho points along the centre's slide (+x)

@@ -97,13 +97,53 @@ TEST_CASE("the pruned bin search finds exactly the pairs within each radius", "[
       for (const NeighborList &list : lists) {
         const std::set<std::int32_t> found_wide(list.wide.index.begin() + list.wide.begin(i),
                                                 list.wide.index.begin() + list.wide.end(i));
-        const std::set<std::int32_t> found_narrow(list.narrow.index.begin() + list.narrow.begin(i),
-                                                  list.narrow.index.begin() + list.narrow.end(i));
+        const std::set<std::int32_t> found_narrow(list.narrow().index.begin() + list.narrow().begin(i),
+                                                  list.narrow().index.begin() + list.narrow().end(i));
         wrong += (found_wide != expected_wide) + (found_narrow != expected_narrow);
       }
     }
     INFO(pairs << " pairs within the wide radius, narrow radius " << narrow);
     CHECK(pairs > 10 * x.size()); // the test has neighbours to find
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("in 3D a NearAlways particle gets a row within the radius of an Always one, none far away", "[neighbors]") {
+  // random points, a third of those with x < 0.025 Always (fluid), the rest NearAlways (walls): a wall within re of a
+  // fluid particle has a row; one beyond re + 2 sqrt(3) bins (the farthest that a visited bin can
+  // hold) has none. A wrong look-up table for the dry test would drop walls next to the fluid.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> u(0.0, 0.1);
+  std::vector<Vec3> x(3000);
+  std::vector<RowRule> rules(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = {u(random), 0.6 * u(random), 0.8 * u(random)};
+    rules[i] = x[i].x < 0.025 && i % 3 == 0 ? RowRule::Always : RowRule::NearAlways;
+  }
+  const double re = 0.0121;
+  for (int bins = 2; bins <= kNeighborBinsPerRadius + 1; ++bins) { // the last: bins over the bounding box
+    NeighborList list;
+    if (bins <= kNeighborBinsPerRadius)
+      buildNeighborList(x, x.size(), re, re, rules, CellGrid({0, 0, 0}, {0.1, 0.06, 0.08}, re / bins), list);
+    else
+      buildNeighborList(x, x.size(), re, re, rules, list);
+    const double bin = re / std::min(bins, kNeighborBinsPerRadius);
+    std::size_t near = 0, far = 0, wrong = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      double nearest = 1e9;
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (j != i && rules[j] == RowRule::Always) nearest = std::min(nearest, std::sqrt(norm2(x[j] - x[i])));
+      if (rules[i] == RowRule::Always || nearest < re) {
+        ++near;
+        wrong += list.hasRow(i) ? 0 : 1;
+      } else if (nearest > re + 2 * std::sqrt(3.0) * bin) {
+        ++far;
+        wrong += list.hasRow(i) ? 1 : 0;
+      }
+    }
+    INFO(bins << " bins a radius: " << near << " particles near the fluid, " << far << " far from it");
+    CHECK(near > 300);
+    CHECK(far > 300);
     CHECK(wrong == 0);
   }
 }

@@ -28,9 +28,9 @@ struct ShiftedBlock {
   }
   Vec3 shift(std::size_t i) const {
     const auto &x = particles.position();
-    const bool surface = nearFreeSurface(particles.kind(), particles.surface(), list.narrow, i);
-    const Vec3 normal = surface ? surfaceNormal(ops, x, particles.kind(), list.narrow, i, config.tank_size) : Vec3{};
-    const Vec3 gradient = concentrationGradient(ops, x, particles.kind(), list.narrow, i, config.tank_size);
+    const bool surface = nearFreeSurface(particles.kind(), particles.surface(), list.narrow(), i);
+    const Vec3 normal = surface ? surfaceNormal(ops, x, particles.kind(), list.narrow(), i, config.tank_size) : Vec3{};
+    const Vec3 gradient = concentrationGradient(ops, x, particles.kind(), list.narrow(), i, config.tank_size);
     return shiftDisplacement(model, l0, gradient, speed, dt, surface, normal);
   }
   /// The fluid particle nearest to p.
@@ -80,8 +80,8 @@ TEST_CASE("a free-surface particle is shifted along the surface only", "[shiftin
   block.classify();
   REQUIRE(block.particles.surface()[i]);
   const auto &x = block.particles.position();
-  const Vec3 normal = surfaceNormal(block.ops, x, block.particles.kind(), block.list.narrow, i, block.config.tank_size);
-  const Vec3 gradient = concentrationGradient(block.ops, x, block.particles.kind(), block.list.narrow, i,
+  const Vec3 normal = surfaceNormal(block.ops, x, block.particles.kind(), block.list.narrow(), i, block.config.tank_size);
+  const Vec3 gradient = concentrationGradient(block.ops, x, block.particles.kind(), block.list.narrow(), i,
                                               block.config.tank_size);
   const Vec3 shift = block.shift(i);
   INFO("normal " << normal.x << ", " << normal.y << ", " << normal.z << "; shift " << shift.x << ", " << shift.z);
@@ -97,10 +97,10 @@ TEST_CASE("the layer under the surface is not pushed up into it", "[shifting]") 
   const std::size_t i = block.nearest({0.205, 0.105, under});
   REQUIRE_FALSE(block.particles.surface()[i]);
   const Vec3 gradient = concentrationGradient(block.ops, block.particles.position(), block.particles.kind(),
-                                              block.list.narrow, i, block.config.tank_size);
+                                              block.list.narrow(), i, block.config.tank_size);
   INFO("grad C " << gradient.x << ", " << gradient.y << ", " << gradient.z);
   CHECK(gradient.z < -0.1); // 1/m: no particles above the surface, so C seems to fall upwards
-  CHECK(nearFreeSurface(block.particles.kind(), block.particles.surface(), block.list.narrow, i));
+  CHECK(nearFreeSurface(block.particles.kind(), block.particles.surface(), block.list.narrow(), i));
   CHECK(std::abs(block.shift(i).z) < 1e-15); // ... but the shift does not lift it
 }
 
@@ -113,7 +113,7 @@ TEST_CASE("the shift carries a linear velocity field along exactly in the interi
   const std::size_t i = block.nearest({0.205, 0.105, 0.045});
   const Vec3 shift{0.03 * block.l0, -0.02 * block.l0, 0.05 * block.l0};
   const Vec3 change = shiftedVelocityChange(block.ops, block.particles.position(), u, block.particles.kind(),
-                                            block.list.narrow, i, shift);
+                                            block.list.narrow(), i, shift);
   const Vec3 expected = g * shift;
   CHECK(norm(change - expected) < 1e-12 * norm(expected));
 }

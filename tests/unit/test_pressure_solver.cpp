@@ -137,7 +137,7 @@ void setHalfLayerPressure(StillTank &tank, const Vec3 &hydrostatic) {
   for (std::size_t i = 0; i < tank.particles.ownedCount(); ++i)
     if (surface[i])
       p[i] = kind[i] == ParticleKind::Fluid
-                 ? halfLayerPressure(hydrostatic, surfaceNormal(tank.ops, x, kind, tank.list.narrow, i,
+                 ? halfLayerPressure(hydrostatic, surfaceNormal(tank.ops, x, kind, tank.list.narrow(), i,
                                                                 tank.config.tank_size),
                                      tank.config.spacing)
                  : 0.0;
