@@ -23,7 +23,8 @@ peak, the lag of the best cross-correlation within half a period (positive: the 
 the RMS difference over the compared window (both series averaged into 5 ms bins first, so that
 the SPHERIC min/max envelope and the particle noise do not dominate). For Faltinsen's gauge also
 each measured crest (the largest value within half a period either side) against the run's
-largest value within a quarter period of it. For the linear case also the
+largest value within a quarter period of it, and the same for linear potential theory started
+as the run is (from rest, the case's surge phase). For the linear case also the
 amplitude and phase of the response at the forcing frequency (least-squares fit of a constant plus
 sine and cosine at omega and at omega_1, from 2 forcing periods on; it separates the two only over
 several beat periods, 2 pi / (omega_1 - omega) = 3.9 s for surge_linear_small) against the steady-state
@@ -123,10 +124,16 @@ def faltinsen(data, config, ref_dir):
     # crests about the measured ones, not per period window: the gauge beats (crests 1.1, 2.55,
     # 4.0 s apart by more than T), so [2.6, 3.9) holds only crest 2's flank
     comparison["crests"] = crests_against(t, eta, t_ref[t_ref >= t0], eta_ref[t_ref >= t0], period)
+    # linear potential theory with the run's start (from rest, X = A sin(omega t + phase)), against
+    # the same measured crests: how much of a crest's error the linear response already has
+    surge, length = config["motion"]["surge"], config["tank"]["length"]
+    eta_th, _ = linear_surge(t, config["gauges"]["left"][0], depth, surge["amplitude"], surge["omega"], length, depth,
+                             config["gravity"], modes=400, phase=math.radians(surge["phase"]))
+    comparison["linear_theory_crests"] = crests_against(t, eta_th, t_ref[t_ref >= t0], eta_ref[t_ref >= t0], period)
     run_peaks = peak_summary(t, eta, period)
     metrics = {"gauge_left_m": {**run_peaks, "reference": comparison}}
     curves = [("gauge left", "elevation above still water (m)", t, eta,
-               (t_ref, eta_ref, "Faltinsen et al. 2000, digitised"))]
+               [(t_ref, eta_ref, "Faltinsen et al. 2000, digitised"), (t, eta_th, "linear theory, from rest")])]
     return metrics, curves
 
 

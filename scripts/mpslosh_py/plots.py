@@ -12,12 +12,13 @@ def pyplot():
 
 def time_histories(curves, title, png):
     """One panel per curve (name, y label, t, y, reference): the run's signal over time, with the
-    reference (t, y, label) behind it where there is one (validate.py)."""
+    reference (t, y, label), or a list of them, behind it where there is one (validate.py)."""
     plt = pyplot()
     fig, axes = plt.subplots(len(curves), 1, figsize=(10, 3.2 * len(curves)), dpi=110, squeeze=False)
     for ax, (name, label, t, y, reference) in zip(axes[:, 0], curves):
-        if reference is not None:
-            ax.plot(reference[0], reference[1], lw=0.8, color="black", alpha=0.7, label=reference[2])
+        references = reference if isinstance(reference, list) else [reference] if reference is not None else []
+        for (rt, ry, rlabel), colour in zip(references, ["black", "tab:gray", "tab:green"]):
+            ax.plot(rt, ry, lw=0.8, color=colour, alpha=0.7, ls="-" if colour == "black" else "--", label=rlabel)
         ax.plot(t, y, lw=0.8, color="tab:blue", label=f"mpslosh {name}")
         ax.set_xlabel("time (s)")
         ax.set_ylabel(label)
@@ -62,6 +63,27 @@ def stacked_runs(panels, title, png):
         fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def overlaid_runs(series, reference, ylabel, title, png):
+    """Several runs' (t, y, label) in one panel over a reference (t, y, label) or None (plot_runs.py
+    --overlay)."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(10, 3.6), dpi=110)
+    if reference is not None:
+        ax.plot(reference[0], reference[1], lw=1.6, color="black", alpha=0.6, label=reference[2])
+    for t, y, label in series:
+        ax.plot(t, y, lw=0.8, label=label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_xlim(0, max(t[-1] for t, _, _ in series))
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper left", fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(png)
     plt.close(fig)
 
 

@@ -310,6 +310,21 @@ def test_surface_pressure_is_rho_g_eta_and_start_from_rest():
     assert near(eta_s, -0.0104, 2e-4) and near(p_s, -87, 2)  # in antiphase with X = A sin(omega t)
 
 
+def test_a_sudden_start_leaves_the_water_level_at_rest():
+    # X = A cos(omega t) (phase 90 deg, Faltinsen's surge): a jump of the acceleration at t = 0, yet
+    # the surface starts level and at rest (eta = 0, eta' = 0); later it follows the same steady
+    # response as the sine start, shifted by the phase
+    A, w, L, h = 0.032, 4.8332, 1.73, 0.6
+    t = np.array([0.0, 1e-4, 2e-4])
+    eta, _ = theory.linear_surge(t, 0.05, h, A, w, L, h, modes=400, phase=0.5 * math.pi)
+    assert abs(eta[0]) < 1e-4 * A, eta  # the frame term alone would read A omega^2 (x - L/2) / g = -0.062 m
+    assert abs(eta[2] - eta[0]) / 2e-4 < 1e-3, eta
+    s = np.linspace(0, 3, 7)
+    shifted = theory.linear_surge(s, 0.05, h, A, w, L, h, from_rest=False, phase=0.5 * math.pi)[0]
+    plain = theory.linear_surge(s + 0.5 * math.pi / w, 0.05, h, A, w, L, h, from_rest=False)[0]
+    assert np.allclose(shifted, plain, atol=1e-12)
+
+
 def test_start_from_rest_adds_the_free_modes():
     # from rest minus steady state: each odd mode n at omega_n, at the wall (x = 0) of elevation
     # amplitude |c_n| A omega^3 omega_n / ((omega_n^2 - omega^2) g), c_n = -4 L / (n pi)^2
