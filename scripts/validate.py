@@ -156,7 +156,7 @@ def linear(data, config, ref_dir):
     t0 = min(2 * 2 * math.pi / omega, 0.5 * t[-1])  # skip 2 forcing periods (half of a shorter run)
     fit_window = t >= t0
     for name, y, x, z, label, static in signals:
-        eta_th, p_th = linear_surge(t, x, z, amplitude, omega, length, depth, g, rho)
+        eta_th, p_th = linear_surge(t, x, z, amplitude, omega, length, depth, g, rho, phase=math.radians(surge.get("phase", 0.0)))
         is_gauge = name.startswith("gauge_")
         theory = (eta_th if is_gauge else p_th + static)
         steady = linear_surge_steady_amplitude(x, z, amplitude, omega, length, depth, g, rho)[0 if is_gauge else 1]
