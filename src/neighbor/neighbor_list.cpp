@@ -58,26 +58,50 @@ public:
     return CellGrid(lo, hi, cell_size);
   }
 
+  /// Bins the positions over the box of the grid's cells that holds them (on a rank of several,
+  /// its part of the tank), so that the passes over the bins below scale with the rank's region.
+  /// The box's bins are the grid's, in the same z, y, x order: the search visits the same
+  /// candidates in the same order as over the whole grid.
   void fill(const std::vector<Vec3> &positions) {
-    m_dims = m_grid.dims();
-    const std::size_t cells = m_grid.cellCount();
+    std::array<int, 3> lo{}, hi{};
+    if (!positions.empty()) {
+      lo = hi = m_grid.cellOf(positions[0]);
+      for (const Vec3 &p : positions) {
+        const std::array<int, 3> c = m_grid.cellOf(p);
+        for (int d = 0; d < 3; ++d) {
+          lo[d] = std::min(lo[d], c[d]);
+          hi[d] = std::max(hi[d], c[d]);
+        }
+      }
+    }
+    m_lo = lo;
+    for (int d = 0; d < 3; ++d) m_dims[d] = hi[d] - lo[d] + 1;
+    const std::size_t cells = static_cast<std::size_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+    // a counting sort: bin counts summed to each bin's end, then filled from the last particle
+    // back, which leaves every bin's start and keeps each bin in index order
     m_start.assign(cells + 1, 0);
     m_cell_of.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      m_cell_of[i] = m_grid.flat(m_grid.cellOf(positions[i]));
-      ++m_start[m_cell_of[i] + 1];
+      m_cell_of[i] = flat(cellOf(positions[i]));
+      ++m_start[m_cell_of[i]];
     }
-    for (std::size_t c = 0; c < cells; ++c) m_start[c + 1] += m_start[c];
+    for (std::size_t c = 1; c < cells; ++c) m_start[c] += m_start[c - 1];
+    m_start[cells] = static_cast<std::int64_t>(positions.size());
     m_sorted.resize(positions.size());
-    std::vector<std::int64_t> fill(m_start.begin(), m_start.end() - 1);
-    for (std::size_t i = 0; i < positions.size(); ++i) m_sorted[fill[m_cell_of[i]]++] = static_cast<std::int32_t>(i);
+    for (std::size_t i = positions.size(); i-- > 0;) m_sorted[--m_start[m_cell_of[i]]] = static_cast<std::int32_t>(i);
     // the positions in bin order too: a search reads its candidates' positions in sequence
     m_sorted_position.resize(positions.size());
     for (std::size_t s = 0; s < positions.size(); ++s) m_sorted_position[s] = positions[m_sorted[s]];
   }
 
-  std::array<int, 3> cellOf(const Vec3 &p) const { return m_grid.cellOf(p); }
-  std::size_t flat(const std::array<int, 3> &c) const { return m_grid.flat(c); }
+  /// A point's bin, counted from the box's first bin.
+  std::array<int, 3> cellOf(const Vec3 &p) const {
+    const std::array<int, 3> c = m_grid.cellOf(p);
+    return {c[0] - m_lo[0], c[1] - m_lo[1], c[2] - m_lo[2]};
+  }
+  std::size_t flat(const std::array<int, 3> &c) const {
+    return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
+  }
 
   /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
   template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
@@ -157,7 +181,8 @@ private:
   int m_reach; ///< bins searched out from the centre bin: radius / m_size, rounded up
   CellGrid m_grid;
   int m_x_reach[2 * kMaxReach + 1][2 * kMaxReach + 1] = {};
-  std::array<int, 3> m_dims{};
+  std::array<int, 3> m_lo{};   ///< the box's first bin, in the grid's cells
+  std::array<int, 3> m_dims{}; ///< the box's bins along x, y, z
   std::vector<std::int64_t> m_start;
   std::vector<std::size_t> m_cell_of;
   std::vector<std::int32_t> m_sorted;

@@ -1,6 +1,8 @@
 #include "particles/cell_grid.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,16 +15,25 @@ CellGrid::CellGrid(const Vec3 &low, const Vec3 &high, double cell_size) : m_low(
 }
 
 std::vector<std::int32_t> CellGrid::permutation(const std::vector<Vec3> &positions, std::size_t count) const {
-  // counting sort by cell: linear, and stable
-  std::vector<std::size_t> cell(count);
-  std::vector<std::int64_t> start(cellCount() + 1, 0);
-  for (std::size_t i = 0; i < count; ++i) {
-    cell[i] = flat(cellOf(positions[i]));
-    ++start[cell[i] + 1];
+  // a stable sort by cell, so the one permutation a counting sort over the cells would give; as
+  // a least-significant-digit radix sort of the cell numbers (11 bits a pass, two passes up to
+  // 4 million cells) it costs a few passes over the particles, none over the cells, which
+  // outnumber the particles ten to one with bins of a quarter radius
+  constexpr int kBits = 11;
+  constexpr std::uint32_t kBuckets = 1u << kBits;
+  if (cellCount() > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("CellGrid: too many cells");
+  std::vector<std::uint32_t> cell(count);
+  for (std::size_t i = 0; i < count; ++i) cell[i] = static_cast<std::uint32_t>(flat(cellOf(positions[i])));
+  std::vector<std::int32_t> order(count), sorted(count);
+  for (std::size_t i = 0; i < count; ++i) order[i] = static_cast<std::int32_t>(i);
+  const std::uint64_t largest = cellCount() > 0 ? cellCount() - 1 : 0;
+  for (int shift = 0; shift == 0 || (largest >> shift) > 0; shift += kBits) {
+    std::array<std::int64_t, kBuckets + 1> start{};
+    for (std::int32_t i : order) ++start[((cell[i] >> shift) & (kBuckets - 1)) + 1];
+    for (std::uint32_t b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+    for (std::int32_t i : order) sorted[start[(cell[i] >> shift) & (kBuckets - 1)]++] = i;
+    order.swap(sorted);
   }
-  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
-  std::vector<std::int32_t> order(count);
-  for (std::size_t i = 0; i < count; ++i) order[start[cell[i]]++] = static_cast<std::int32_t>(i);
   return order;
 }
 

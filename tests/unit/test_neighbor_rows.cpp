@@ -33,6 +33,24 @@ TEST_CASE("CellGrid sorts a shuffled lattice into cell order, stably", "[order]"
   for (std::size_t k = 0; k < again.size(); ++k) CHECK(again[k] == static_cast<std::int32_t>(k));
 }
 
+TEST_CASE("CellGrid's permutation is the stable sort by cell on a grid of many cells", "[order]") {
+  // 240 000 cells, more than one radix pass of 2 048: half the points crowd into a few cells (ties
+  // that stability must keep in index order), half spread over the grid
+  const CellGrid grid({0, 0, 0}, {1.0, 0.6, 0.4}, 0.01);
+  REQUIRE(grid.cellCount() > 2048u * 2048u / 20);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x(6000);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = i % 2 ? Vec3{u(random), 0.6 * u(random), 0.4 * u(random)} : Vec3{0.5 + 0.02 * u(random), 0.3, 0.2 + 0.02 * u(random)};
+  std::vector<std::int32_t> expected(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) expected[i] = static_cast<std::int32_t>(i);
+  std::stable_sort(expected.begin(), expected.end(), [&](std::int32_t a, std::int32_t b) {
+    return grid.flat(grid.cellOf(x[static_cast<std::size_t>(a)])) < grid.flat(grid.cellOf(x[static_cast<std::size_t>(b)]));
+  });
+  CHECK(grid.permutation(x, x.size()) == expected);
+}
+
 TEST_CASE("a NearAlways particle gets a row only near an Always particle", "[neighbors]") {
   // a row of particles along x at l0 = 0.01: an Always (fluid) particle at x = 0.15, NearAlways
   // (wall) particles at 0.01 .. 0.29 on both sides of it; bins of re/n searched n bins out reach
