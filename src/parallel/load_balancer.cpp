@@ -1,17 +1,28 @@
 #include "parallel/load_balancer.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 #include <stdexcept>
 
 namespace mps {
 
-double particleWork(ParticleKind kind) {
+double particleWork(ParticleKind kind, bool near_water) {
   switch (kind) {
   case ParticleKind::Fluid: return 1.0;
-  case ParticleKind::Wall: return 0.5;
+  case ParticleKind::Wall: return near_water ? 0.7 : 0.05;
   default: return 0.0;
   }
+}
+
+bool nearBox(const Vec3 &p, const Vec3 &lo, const Vec3 &hi, double reach) {
+  double gap2 = 0.0; // squared distance from p to the box
+  for (int d = 0; d < 3; ++d) {
+    const double gap = std::max({0.0, lo[d] - p[d], p[d] - hi[d]});
+    gap2 += gap * gap;
+  }
+  return gap2 < reach * reach;
 }
 
 LoadBalancer::LoadBalancer(CellDecomposition &decomposition, const Communicator &comm, const BalanceSettings &settings)
@@ -21,8 +32,6 @@ void LoadBalancer::partition(std::vector<double> local_cell_work, long step) {
   if (local_cell_work.size() != m_decomposition.cellCount())
     throw std::invalid_argument("LoadBalancer::partition: one work value per cell");
   const std::vector<double> weight = m_comm.sum(local_cell_work);
-  m_total_work = 0.0;
-  for (double w : weight) m_total_work += w;
   std::vector<int> owner(weight.size(), 0);
   int failed = 0;
   if (m_comm.isRoot()) {
@@ -41,11 +50,10 @@ void LoadBalancer::partition(std::vector<double> local_cell_work, long step) {
   m_last_step = step;
 }
 
-void LoadBalancer::adopt(std::vector<int> owner, int partitions, long last_step, double local_work) {
+void LoadBalancer::adopt(std::vector<int> owner, int partitions, long last_step) {
   m_decomposition.assignOwners(std::move(owner));
   m_partitions = partitions;
   m_last_step = last_step;
-  m_total_work = m_comm.sum(local_work);
 }
 
 std::vector<int> LoadBalancer::ownersOnRoot(const std::vector<double> &cell_weight) const {
@@ -55,9 +63,8 @@ std::vector<int> LoadBalancer::ownersOnRoot(const std::vector<double> &cell_weig
 }
 
 double LoadBalancer::measureImbalance(double local_work) const {
-  // the total work does not change between partitions (particles keep their kind)
-  const double most = m_comm.max(local_work);
-  return m_total_work > 0 ? most / (m_total_work / m_comm.size()) : 1.0;
+  const double most = m_comm.max(local_work), total = m_comm.sum(local_work);
+  return total > 0 ? most / (total / m_comm.size()) : 1.0;
 }
 
 bool LoadBalancer::isDue(double imbalance, long step) const {

@@ -45,7 +45,7 @@ void TimeStepper::createParticles() {
   std::vector<double> work(m_decomposition.cellCount(), 0.0);
   const GlobalId ranks = static_cast<GlobalId>(m_comm.size()), rank = static_cast<GlobalId>(m_comm.rank());
   m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
-    if (id % ranks == rank) work[m_decomposition.cellOf(p)] += particleWork(kind);
+    if (id % ranks == rank) work[m_decomposition.cellOf(p)] += particleWork(kind, nearFluidBlock(p));
   });
   m_balancer.partition(work, 0);
   m_lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
@@ -56,6 +56,17 @@ void TimeStepper::createParticles() {
 
 void TimeStepper::reorderParticles() {
   m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
+  m_neighbors.has_row.clear(); // the rows no longer match the particles (wallNearWater)
+}
+
+bool TimeStepper::nearFluidBlock(const Vec3 &p) const {
+  return nearBox(p, m_config.fluid_lo, m_config.fluid_hi, m_operators.laplacianWeight().re + listSkin());
+}
+
+bool TimeStepper::wallNearWater(std::size_t i) const {
+  if (m_particles.kind()[i] != ParticleKind::Wall) return false;
+  if (m_neighbors.has_row.size() == m_particles.ownedCount()) return m_neighbors.hasRow(i);
+  return nearFluidBlock(m_particles.position()[i]);
 }
 
 std::int64_t TimeStepper::globalCount(ParticleKind kind) const {
@@ -166,6 +177,7 @@ void TimeStepper::rememberStepStart() {
 double TimeStepper::retryWithHalfStep() {
   const CheckpointState &start = m_last_good_state;
   m_particles.copyOwnedFrom(m_last_good_particles);
+  m_neighbors.has_row.clear();
   m_time = start.time;
   m_step = start.step;
   m_previous_dt = start.previous_dt;
@@ -261,6 +273,7 @@ CheckpointState TimeStepper::checkpointState() const {
 
 void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_particles = std::move(particles);
+  m_neighbors.has_row.clear();
   m_step = state.step;
   m_time = state.time;
   m_dt = state.step_dt;
@@ -275,7 +288,7 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   }
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
-    m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step, ownedWork());
+    m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step);
     return; // every rank holds exactly the particles it wrote
   }
   m_balancer.partition(ownedCellWork(), m_step);
@@ -284,19 +297,19 @@ void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_particles.setOwnedCount(m_migration.ownedAfter());
   m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
   // the history goes on: this partition counts as one more repartition
-  m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_step, ownedWork());
+  m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_step);
 }
 
 double TimeStepper::ownedWork() const {
   double work = 0.0;
-  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) work += particleWork(m_particles.kind()[i]);
+  for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) work += particleWork(m_particles.kind()[i], wallNearWater(i));
   return work;
 }
 
 std::vector<double> TimeStepper::ownedCellWork() const {
   std::vector<double> work(m_decomposition.cellCount(), 0.0);
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
-    work[m_decomposition.cellOf(m_particles.position()[i])] += particleWork(m_particles.kind()[i]);
+    work[m_decomposition.cellOf(m_particles.position()[i])] += particleWork(m_particles.kind()[i], wallNearWater(i));
   return work;
 }
 

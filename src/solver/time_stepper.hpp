@@ -101,10 +101,16 @@ private:
   void createParticles();
   void migrateParticles();
   /// Sorts the owned particles into the cell order of the neighbour search's grid (every step:
-  /// a counting sort and one pass over the persistent fields).
+  /// a radix sort by cell and one pass over the persistent fields).
   void reorderParticles();
+  /// The balance's work (particleWork) of the owned particles, in total and per cell.
   double ownedWork() const;
   std::vector<double> ownedCellWork() const;
+  /// Whether owned particle i is a wall near the water: it had rows in the last neighbour list
+  /// if that list still matches the particle order, else it lies within the wide radius of the
+  /// case's initial fluid block (nearFluidBlock).
+  bool wallNearWater(std::size_t i) const;
+  bool nearFluidBlock(const Vec3 &p) const;
   void exchangeGhosts();
   void findNeighbors();
   void predict(const TankKinematics &kinematics);

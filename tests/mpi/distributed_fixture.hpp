@@ -32,7 +32,7 @@ struct Distributed {
     std::vector<double> work(decomposition.cellCount(), 0.0);
     if (comm.isRoot())
       lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
-        work[decomposition.cellOf(p)] += particleWork(kind);
+        work[decomposition.cellOf(p)] += particleWork(kind, true);
       });
     balancer.partition(work, 0);
     lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId id) {
@@ -68,7 +68,7 @@ struct Distributed {
 
   double ownedWork() const {
     double work = 0.0;
-    for (std::size_t i = 0; i < owned.ownedCount(); ++i) work += particleWork(owned.kind()[i]);
+    for (std::size_t i = 0; i < owned.ownedCount(); ++i) work += particleWork(owned.kind()[i], true);
     return work;
   }
 };

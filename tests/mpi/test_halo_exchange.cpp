@@ -109,7 +109,7 @@ TEST_CASE("a repartition after the water moved restores the balance and keeps ev
 
   std::vector<double> work(d.decomposition.cellCount(), 0.0);
   for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
-    work[d.decomposition.cellOf(d.owned.position()[i])] += particleWork(d.owned.kind()[i]);
+    work[d.decomposition.cellOf(d.owned.position()[i])] += particleWork(d.owned.kind()[i], true);
   d.balancer.partition(work, 1);
   d.migrate(MigrationPlan::Reach::AnyRank);
   const double rebalanced = d.balancer.measureImbalance(d.ownedWork());
@@ -120,4 +120,36 @@ TEST_CASE("a repartition after the water moved restores the balance and keeps ev
   CHECK(d.globalCount() == count);
   CHECK(d.idSum() == id_sum);
   CHECK(allRanks(d.comm, d.ownsOnlyItsCells()));
+}
+
+TEST_CASE("a tall tank's dry walls do not draw the water's work onto one rank", "[balance]") {
+  // 0.6 m of tank over 0.1 m of water, partitioned as a run partitions it (METIS over the cells,
+  // rank 0 giving the lattice's work): the particles with rows (fluid, walls near the water) split
+  // evenly. Counted as wet (the model before stop 23), the dry walls take a rank's share.
+  const Communicator comm{MPI_COMM_WORLD};
+  CaseConfig c = mps::test::smallTank(0.01, 0.1);
+  c.tank_size = {0.2, 0.1, 0.6};
+  c.fluid_hi = {0.2, 0.1, 0.1};
+  const TankLattice lattice(c);
+  const double reach = 2.15 * c.spacing;
+  const auto rowsPerRank = [&](bool dry_walls_as_wet) {
+    CellDecomposition decomposition(lattice.boundsLow(), lattice.boundsHigh(), reach, comm.rank(), comm.size());
+    LoadBalancer balancer(decomposition, comm, BalanceSettings{Partitioner::Metis, 1.1, 1});
+    std::vector<double> work(decomposition.cellCount(), 0.0);
+    if (comm.isRoot())
+      lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+        work[decomposition.cellOf(p)] += particleWork(kind, dry_walls_as_wet || nearBox(p, c.fluid_lo, c.fluid_hi, reach));
+      });
+    balancer.partition(work, 0);
+    double rows = 0.0;
+    lattice.forEachParticle([&](const Vec3 &p, ParticleKind kind, GlobalId) {
+      const bool has_rows = kind == ParticleKind::Fluid || (kind == ParticleKind::Wall && nearBox(p, c.fluid_lo, c.fluid_hi, reach));
+      if (has_rows && decomposition.ownerOf(p) == comm.rank()) rows += 1.0;
+    });
+    return comm.max(rows) / (comm.sum(rows) / comm.size());
+  };
+  const double balanced = rowsPerRank(false), dry_as_wet = rowsPerRank(true);
+  INFO("rows, max over mean: " << balanced << " with dry walls light, " << dry_as_wet << " with them counted wet");
+  CHECK(balanced < 1.1);
+  if (comm.size() == 2) CHECK(dry_as_wet > 1.2); // the test can fail: the old weights leave a rank short
 }
