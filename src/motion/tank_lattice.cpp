@@ -44,6 +44,10 @@ int TankLattice::layerOf(int axis, int index) const {
 
 double TankLattice::sideMisfit(int axis) const { return m_side[axis] / m_spacing - m_interior[axis]; }
 
+bool TankLattice::fluidSpansSide(int axis) const {
+  return m_fluid_lo[axis] <= 0 && m_fluid_hi[axis] >= m_side[axis] * (1 - 1e-12);
+}
+
 double TankLattice::fluidShortfall(int axis) const {
   const double eps = 1e-6;
   const double first = std::ceil((m_fluid_lo[axis] - m_offset[axis]) / m_spacing - eps);
@@ -74,8 +78,7 @@ std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
                     side_name[d], m_side[d], n + misfit, "xyz"[d], m_side[d], 1 + misfit, m_side[d] / (n + 1),
                     m_side[d] / n);
     std::string note = line;
-    const bool spans_side = m_fluid_lo[d] <= 0 && m_fluid_hi[d] >= m_side[d] * (1 - 1e-12);
-    if (d < 2 && spans_side) {
+    if (d < 2 && fluidSpansSide(d)) {
       // n fluid columns fill a side of n + misfit l0: once the water spreads to the walls the
       // still level is lower by depth * misfit / (n + misfit)
       const double depth = m_fluid_hi[2] - m_fluid_lo[2];
@@ -89,8 +92,7 @@ std::vector<std::string> TankLattice::fitNotes(double tolerance) const {
   }
   for (int d = 0; d < 3; ++d) {
     const double shortfall = fluidShortfall(d);
-    const bool spans_side = m_fluid_lo[d] <= 0 && m_fluid_hi[d] >= m_side[d] * (1 - 1e-12);
-    if (shortfall <= tolerance || (spans_side && sideMisfit(d) > tolerance)) continue; // said above
+    if (shortfall <= tolerance || (fluidSpansSide(d) && sideMisfit(d) > tolerance)) continue; // said above
     const double extent = m_fluid_hi[d] - m_fluid_lo[d];
     std::snprintf(line, sizeof line,
                   "fluid extent along %c of %g m holds %.0f particle layers, %g m: %.1f %% less fluid than asked",

@@ -60,6 +60,8 @@ public:
   /// Extent of the fluid block along axis that the lattice leaves empty (in l0): the
   /// requested extent minus the whole l0-cubes that fit in it.
   double fluidShortfall(int axis) const;
+  /// True when the fluid block reaches both walls of axis (it fills the side's columns).
+  bool fluidSpansSide(int axis) const;
   /// One sentence for each side or fluid extent that misses the lattice by more than
   /// tolerance * l0, saying what the case gets instead and which spacing would fit (a fluid
   /// extent spanning a side that misses is covered by that side's sentence).

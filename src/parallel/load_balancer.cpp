@@ -1,9 +1,8 @@
 #include "parallel/load_balancer.hpp"
 
-#include <algorithm>
-
 #include "core/error.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mps {
