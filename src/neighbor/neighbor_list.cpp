@@ -103,8 +103,10 @@ public:
     return (static_cast<std::size_t>(c[2]) * m_dims[1] + c[1]) * m_dims[0] + c[0];
   }
 
-  /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
-  template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
+  /// Calls run(x0, x1, y, z) for every run of bins [x0, x1] along x, in line (y, z), near bin c
+  /// that can hold a neighbour, in z, y order; stops early when run returns true, and returns
+  /// whether it did.
+  template <class F> bool forEachRun(const std::array<int, 3> &c, F &&run) const {
     const int reach = m_reach;
     for (int dz = -reach; dz <= reach; ++dz) {
       const int z = c[2] + dz;
@@ -112,11 +114,19 @@ public:
       for (int dy = -reach; dy <= reach; ++dy) {
         const int y = c[1] + dy, xr = m_x_reach[dz + kMaxReach][dy + kMaxReach];
         if (y < 0 || y >= m_dims[1] || xr < 0) continue;
-        const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
-        const std::size_t first = flat({x0, y, z}), last = flat({x1, y, z});
-        for (std::int64_t s = m_start[first]; s < m_start[last + 1]; ++s) visit(m_sorted[s], m_sorted_position[s]);
+        if (run(std::max(0, c[0] - xr), std::min(m_dims[0] - 1, c[0] + xr), y, z)) return true;
       }
     }
+    return false;
+  }
+
+  /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
+  template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
+    forEachRun(c, [&](int x0, int x1, int y, int z) {
+      for (std::int64_t s = m_start[flat({x0, y, z})]; s < m_start[flat({x1, y, z}) + 1]; ++s)
+        visit(m_sorted[s], m_sorted_position[s]);
+      return false;
+    });
   }
 
   /// Where the particles whose rule is `rule` lie, for anyNear: per bin, how many bins up to it
@@ -147,18 +157,10 @@ public:
     const int reach = m_reach;
     if (countInBox(holding.volume, {c[0] - reach, c[1] - reach, c[2] - reach}, {c[0] + reach, c[1] + reach, c[2] + reach}) == 0)
       return false; // the runs lie inside the cube
-    for (int dz = -reach; dz <= reach; ++dz) {
-      const int z = c[2] + dz;
-      if (z < 0 || z >= m_dims[2]) continue;
-      for (int dy = -reach; dy <= reach; ++dy) {
-        const int y = c[1] + dy, xr = m_x_reach[dz + kMaxReach][dy + kMaxReach];
-        if (y < 0 || y >= m_dims[1] || xr < 0) continue;
-        const int x0 = std::max(0, c[0] - xr), x1 = std::min(m_dims[0] - 1, c[0] + xr);
-        const std::int32_t before = x0 > 0 ? holding.line[flat({x0 - 1, y, z})] : 0;
-        if (holding.line[flat({x1, y, z})] > before) return true;
-      }
-    }
-    return false;
+    return forEachRun(c, [&](int x0, int x1, int y, int z) {
+      const std::int32_t before = x0 > 0 ? holding.line[flat({x0 - 1, y, z})] : 0;
+      return holding.line[flat({x1, y, z})] > before;
+    });
   }
 
   /// Particles counted in the bins [lo, hi] (clipped to the grid), from a summed-volume table.
