@@ -1,7 +1,7 @@
 #pragma once
 // CellGrid: one fixed grid of cells over the tank's lattice bounds (z-major, then y, then x),
 // shared by the particle order and the neighbour search. The owned particles are kept in cell
-// order (permutation(), a stable counting sort), and the search bins particles in the same
+// order (permutation(), a stable radix sort by cell number), and the search bins particles in the same
 // cells, so the neighbours it finds come in nearly ascending index order: PPE rows need almost
 // no sorting, and the particles a search visits together lie together in memory. Walls and
 // dummies do not move: once sorted they keep their relative order, so a wall layout changes
