@@ -23,7 +23,10 @@ Needs numpy and h5py: run with Debian's /usr/bin/python3 (python3-numpy, python3
       not to mpirun) after the second checkpoint: every rank must be gone within 30 s and mpirun
       must exit non-zero; a restart from the newest checkpoint to T must end bitwise equal to an
       uninterrupted run 0 -> T on the same ranks.
-Common: --exe, --case, --mpirun, --ranks, --time-end (T). Last line: "N passed, M failed".
+      With --expect-repartition, the restarted part must repartition at least once, so that the
+      load balance's measure is checked to survive a restart.
+Common: --exe, --case, --mpirun, --ranks, --time-end (T), --run-options (given to every run).
+Last line: "N passed, M failed".
 """
 import argparse
 import json
@@ -47,7 +50,8 @@ NUMBER_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", 
 
 def command(args, ranks, extra):
     """A run from t = 0 may replace an earlier one in its folder (-force); a -restart needs none."""
-    return [args.mpirun, "-np", str(ranks), args.exe, args.case] + extra + ([] if "-restart" in extra else ["-force"])
+    return ([args.mpirun, "-np", str(ranks), args.exe, args.case] + args.run_options.split() + extra
+            + ([] if "-restart" in extra else ["-force"]))
 
 
 def run(args, extra, ranks=None, timeout=900):
@@ -142,6 +146,7 @@ def check_restart(args):
     r1 = run(args, ["-output_dir", full, "-time_end", str(T)])
     r2 = run(args, ["-output_dir", split, "-time_end", str(half)])
     half_checkpoint = latest_checkpoint(split) if r2.returncode == 0 else None
+    repartitions_at_half = read_summary(split)["repartitions"] if r2.returncode == 0 else None
     r3 = run(args, ["-output_dir", split, "-time_end", str(T), "-restart", split])
     r4 = run(args, ["-output_dir", moved, "-time_end", str(T), "-restart", half_checkpoint or split], ranks=1)
     ok = all(r.returncode == 0 for r in (r1, r2, r3, r4))
@@ -163,6 +168,9 @@ def check_restart(args):
     checks.append((f"{args.ranks} -> 1 rank: probes within {args.tolerance_pa} Pa", dp <= args.tolerance_pa, f"{dp}"))
     checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
     summary = read_summary(split)
+    if args.expect_repartition:
+        checks.append(("the restarted part repartitions", summary["repartitions"] > repartitions_at_half,
+                       f"{summary['repartitions']} repartitions in all, {repartitions_at_half} before the restart"))
     checks.append(("the summary counts all steps", summary["steps"] == round(T / summary["dt"]), str(summary["steps"])))
     checks += older_checkpoint_refused(args, half_checkpoint)
     return checks
@@ -310,6 +318,9 @@ def main():
     parser.add_argument("--time-end", type=float, default=0.1)
     parser.add_argument("--every", type=float, default=0.02, help="output.every of the xdmf/paraview runs")
     parser.add_argument("--tolerance-pa", type=float, default=0.5)
+    parser.add_argument("--expect-repartition", action="store_true",
+                        help="restart: the part after the restart must repartition")
+    parser.add_argument("--run-options", default="", help="options given to every run, e.g. '-parallel_rebalance_interval 5'")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     checks = {"xdmf": check_xdmf, "paraview": check_paraview, "restart": check_restart, "signal": check_signal,

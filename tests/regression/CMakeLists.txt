@@ -72,6 +72,16 @@ foreach(mode xdmf restart signal kill)
            COMMAND ${MPS_OUTPUT_CHECK} ${mode} ${MPS_OUTPUT_ARGS} --out ${RUN_DIR}/output_${mode})
   set_tests_properties(regression-np2-output-${mode} PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 endforeach()
+# A restart whose next steps repartition: the load balance must weigh the work as the
+# uninterrupted run does (the wall's "near the water" flag is in the checkpoint). The dam break's
+# front moves from the first step, so with these options every fifth step repartitions; the
+# build before the flag was checkpointed (8fab2de) fails the bitwise check.
+add_test(NAME regression-np2-output-restart-rebalance
+         COMMAND ${MPS_OUTPUT_CHECK} restart --exe $<TARGET_FILE:mpslosh>
+                 --mpirun ${MPIEXEC_EXECUTABLE} --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml
+                 --out ${RUN_DIR}/output_restart_rebalance --expect-repartition
+                 "--run-options=-parallel_rebalance_interval 5 -parallel_rebalance_threshold 1.0001")
+set_tests_properties(regression-np2-output-restart-rebalance PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 find_program(MPS_PVPYTHON pvpython)
 if(MPS_PVPYTHON)
   add_test(NAME regression-np2-output-paraview
