@@ -345,6 +345,14 @@ void addMps(std::vector<CaseKey> &keys) {
              "how eq. 8's velocity-divergence term is computed"),
       std::vector<SourceDivergence>{SourceDivergence::Mps, SourceDivergence::DensityRate},
       [](auto &c) -> auto & { return c.mps.source_divergence; }));
+  keys.push_back(boundChoice(
+      choice("mps.divergence_relaxation", "step",
+             {{"step", "the divergence the last step left in u^n is removed in one step"},
+              {"time_scale", "it relaxes over max(tau, dt), tau the density term's time scale: as much per second "
+                             "whatever dt the steps take"}},
+             "over what time eq. 8 removes the divergence left in u^n"),
+      std::vector<DivergenceRelaxation>{DivergenceRelaxation::Step, DivergenceRelaxation::TimeScale},
+      [](auto &c) -> auto & { return c.mps.divergence_relaxation; }));
   keys.push_back(bound(number("mps.surface_low", "n0", 0.8, between(0, true, 1, false),
                               "below this number density ratio a particle is surface (the paper's)"),
                        [](auto &c) -> auto & { return c.mps.surface_low; }));

@@ -38,6 +38,24 @@ enum class SurfaceCondition { Particles, Completed, HalfLayer };
 ///    derivative of eq. (4): Khayyer & Gotoh's (2009) higher-order source.
 enum class SourceDivergence { Mps, DensityRate };
 
+/// Over what time eq. (8) removes the divergence that the last step left in u^n (TimeStepper's
+/// source rate a = u^n / T + (u* - u^n) / dt):
+///  - Step: T = the dt of the step that left it, so all of it goes in one step. Each step then
+///    projects out the particle noise anew, and a run at a quarter of the step projects it four
+///    times as often: more spray, earlier and lower impacts (docs/validation.md, stop 25).
+///  - TimeScale: T = max(tau, dt), tau eq. (8)'s density time scale: a share dt / T of it a
+///    step, the same per second whatever dt the steps take. With dt = tau it is Step.
+/// In still water the standing divergence is T gamma e / ((1 - gamma) tau^2), e = (n - n0) / n0,
+/// whose share of the source cancels the density term's. Under Step it follows dt: after a change
+/// the first step is right and the second is off by the density term times (dt_before /
+/// dt_after - 1). Under TimeScale it stays put for any dt up to tau.
+enum class DivergenceRelaxation { Step, TimeScale };
+
+/// T of DivergenceRelaxation, in seconds.
+constexpr double oldDivergenceTime(DivergenceRelaxation relaxation, double previous_dt, double dt, double tau) {
+  return relaxation == DivergenceRelaxation::Step ? previous_dt : (tau > dt ? tau : dt);
+}
+
 /// Completed and HalfLayer complete the rows of eq. (6) beyond the free surface.
 constexpr bool completesRows(SurfaceCondition c) { return c != SurfaceCondition::Particles; }
 

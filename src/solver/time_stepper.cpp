@@ -512,9 +512,11 @@ double TimeStepper::densityTimeScale() const {
 
 void TimeStepper::updateSourceRate() {
   // The velocity whose divergence eq. (8) removes, divided by the time it acts over:
-  //  - fluid: u^n / dt_prev + (u* - u^n) / dt. The divergence that the last step left in u^n
-  //    (the gamma share of eq. 8 that it did not project out) is divided by the dt that made it,
-  //    so a standing divergence proportional to dt gives the same pressure after a change of dt.
+  //  - fluid: u^n / T + (u* - u^n) / dt. The divergence that the last step left in u^n (the
+  //    gamma share of eq. 8 that it did not project out) is divided by T: the dt that made it
+  //    (mps.divergence_relaxation step), so a standing divergence proportional to dt gives the
+  //    same pressure after a change of dt; or max(tau, dt) (time_scale), so that a step removes
+  //    the share dt / T of it and the noise it holds is projected as often whatever dt is.
   //  - walls and dummies: the body force f at rest, the rate their particles would have if they
   //    were predicted like fluid (u* = dt f). The wall's Neumann condition dP/dn = rho u*.n / dt
   //    is imposed by the dummies' extrapolation P_d = P_i + rho f . r_id (knownLaplacian); with
@@ -522,10 +524,13 @@ void TimeStepper::updateSourceRate() {
   const auto &x = m_particles.position();
   const auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
+  const double old_divergence_time =
+      oldDivergenceTime(m_config.mps.divergence_relaxation, m_previous_dt, m_dt, densityTimeScale());
   m_source_rate.resize(m_particles.size());
   for (std::size_t i = 0; i < owned; ++i) {
     if (m_particles.isFluid(i))
-      m_source_rate[i] = (1.0 / m_previous_dt) * m_start_velocity[i] + (1.0 / m_dt) * (u[i] - m_start_velocity[i]);
+      m_source_rate[i] =
+          (1.0 / old_divergence_time) * m_start_velocity[i] + (1.0 / m_dt) * (u[i] - m_start_velocity[i]);
     else
       m_source_rate[i] = m_motion.bodyForce(m_kinematics, x[i], Vec3{});
   }

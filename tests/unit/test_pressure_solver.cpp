@@ -162,6 +162,53 @@ TEST_CASE("the mixed source of eq. 8, and its density term on compression only",
   CHECK(compression(3.0, 0.97 * n0) == Approx(both(3.0, n0)));
 }
 
+namespace {
+/// The largest |source| of eq. 8 over a run of steps of a particle's scalar model of still water
+/// with a standing density excess e: the source s = MixedSource(d / T, n) is what the pressure
+/// adds to hydrostatics, and the correction leaves the divergence d - dt s / rho. It starts from
+/// the steady state at the first dt (s = 0).
+double largestStillWaterSource(DivergenceRelaxation relaxation, const std::vector<double> &steps, double tau) {
+  const double rho = 1000, gamma = 0.01, n0 = 20.0, n = 1.002 * n0, e = (n - n0) / n0;
+  const MixedSource source{rho, gamma, tau, n0, false};
+  double previous = steps[0];
+  double d = gamma * e * oldDivergenceTime(relaxation, previous, previous, tau) / ((1 - gamma) * tau * tau);
+  double largest = 0.0;
+  for (double dt : steps) {
+    const double s = source(d / oldDivergenceTime(relaxation, previous, dt, tau), n);
+    largest = std::max(largest, std::abs(s));
+    d -= dt * s / rho;
+    previous = dt;
+  }
+  return largest / (rho * gamma * e / (tau * tau)); // in units of the density term
+}
+} // namespace
+
+TEST_CASE("the divergence left in u^n leaves eq. 8 over one step or over tau; over tau still water stays "
+          "hydrostatic through any change of dt up to tau", "[ppe]") {
+  const double tau = 2e-3;
+  CHECK(oldDivergenceTime(DivergenceRelaxation::Step, 1.4e-3, 5e-4, tau) == 1.4e-3);
+  CHECK(oldDivergenceTime(DivergenceRelaxation::TimeScale, 1.4e-3, 5e-4, tau) == tau);
+  CHECK(oldDivergenceTime(DivergenceRelaxation::TimeScale, 1.4e-3, 3e-3, tau) == 3e-3); // never more than all of it
+  const std::vector<double> steps{2e-3, 2e-3, 1.4e-3, 5e-4, 5e-4, 1e-3, 2e-3};
+  const double over_tau = largestStillWaterSource(DivergenceRelaxation::TimeScale, steps, tau);
+  // one step: the first step after a change is right (T = the dt that left the divergence), the
+  // second is off by the density term times (dt_before / dt_after - 1): 3 at 2e-3 -> 5e-4
+  const double one_step = largestStillWaterSource(DivergenceRelaxation::Step, {2e-3, 2e-3, 5e-4, 5e-4}, tau);
+  const double first_only = largestStillWaterSource(DivergenceRelaxation::Step, {2e-3, 2e-3, 5e-4}, tau);
+  INFO("largest |source| in units of the density term: over tau " << over_tau << ", one step " << one_step
+                                                                   << ", one step, the first step after a change " << first_only);
+  CHECK(over_tau < 1e-9);
+  CHECK(first_only < 1e-9);
+  CHECK(one_step == Approx(3.0).epsilon(0.05));
+  // the other side: a perturbation of u^n's divergence is removed at the rate (1 - gamma) / T, all
+  // of it in a step with Step, the share dt / tau with TimeScale (as much per second for any dt)
+  const double rho = 1000, gamma = 0.01, n0 = 20.0, dt = 5e-4;
+  const MixedSource source{rho, gamma, tau, n0, false};
+  CHECK(dt * source(1.0 / oldDivergenceTime(DivergenceRelaxation::Step, dt, dt, tau), n0) / rho == Approx(1 - gamma));
+  CHECK(dt * source(1.0 / oldDivergenceTime(DivergenceRelaxation::TimeScale, dt, dt, tau), n0) / rho ==
+        Approx((1 - gamma) * dt / tau));
+}
+
 TEST_CASE("half layer: a surface particle carries the head of the half spacing above it", "[ppe]") {
   const Vec3 hydrostatic{0, 0, -1000 * 9.81};
   const double l0 = 0.02;
