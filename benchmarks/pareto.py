@@ -158,7 +158,11 @@ def error_of(case, run_dir):
             "impulse_errors": [i.get("impulse_error_rel") for i in impacts[:4]],
             "peak_error_mean": sum(peaks) / len(peaks) if peaks else math.nan,
             "impact_errors": [i.get("peak_error_rel") for i in impacts[:4]],
-            "impact_time_errors_s": [i.get("time_error_s") for i in impacts[:4]]}
+            "impact_time_errors_s": [i.get("time_error_s") for i in impacts[:4]],
+            # against the experiment less the sensor's dry reading before each impact (validate.py)
+            "impulse_errors_offset_corrected": [i.get("impulse_error_rel_offset_corrected") for i in impacts[:4]],
+            "error_offset_corrected": statistics.fmean(abs(i["impulse_error_rel_offset_corrected"]) for i in impacts[:4])
+            if impacts else math.nan}
 
 
 def hydrostatic_error(run_dir):

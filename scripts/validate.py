@@ -62,6 +62,11 @@ def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):
 
 # ---------------------------------------------------------------- cases
 
+# Before each impact Sensor 1 is dry (the runs read 0 there): the measured reading over this
+# window, [t - 0.6, t - 0.15] s, is the sensor's offset at that time.
+DRY_BEFORE_S = (0.6, 0.15)
+
+
 def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     """An impact's load, steadier than its single largest sample (which moves by a factor of 2 with
     round-off at the coarse spacing: tests/data/roll_spheric10_coarse_impact.json): the impulse over
@@ -75,9 +80,20 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     mid = 0.5 * (upper[:, 1] + np.interp(tr, lower[:, 0], lower[:, 1]))
     mr = (tr >= t_imp - before) & (tr <= t_imp + after)
     impulse, impulse_ref = float(np.trapz(p[m], t[m])), float(np.trapz(mid[mr], tr[mr]))
+    # The sensor's zero drifts: dry before each impact (the run reads 0 there) it reads +26, -61,
+    # -104 and -167 Pa before impacts 1-4. Taken as an offset over the impulse window, it is 10-30 %
+    # of impacts 2-4's measured impulses; the corrected error is given beside the raw one.
+    dry = (tr >= t_imp - DRY_BEFORE_S[0]) & (tr <= t_imp - DRY_BEFORE_S[1])
+    md = (t >= t_imp - DRY_BEFORE_S[0]) & (t <= t_imp - DRY_BEFORE_S[1])
+    offset = float(mid[dry].mean())
+    impulse_ref_corrected = impulse_ref - offset * (before + after)
     return {"impulse_window_s": [t_imp - before, t_imp + after], "impulse_Pa_s": impulse,
             "reference_impulse_Pa_s": impulse_ref, "impulse_error_rel": impulse / impulse_ref - 1,
-            "max_5ms_mean_Pa": float(max(means)), "reference_max_5ms_midline_Pa": float(mid[mr].max())}
+            "max_5ms_mean_Pa": float(max(means)), "reference_max_5ms_midline_Pa": float(mid[mr].max()),
+            "reference_dry_offset_Pa": offset, "dry_window_s": [t_imp - DRY_BEFORE_S[0], t_imp - DRY_BEFORE_S[1]],
+            "run_largest_in_dry_window_Pa": float(np.abs(p[md]).max()) if md.any() else None,
+            "reference_impulse_offset_corrected_Pa_s": impulse_ref_corrected,
+            "impulse_error_rel_offset_corrected": impulse / impulse_ref_corrected - 1}
 
 
 def spheric(data, config, ref_dir):
