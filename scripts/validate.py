@@ -65,6 +65,8 @@ def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):
 # Before each impact Sensor 1 is dry (the runs read 0 there): the measured reading over this
 # window, [t - 0.6, t - 0.15] s, is the sensor's offset at that time.
 DRY_BEFORE_S = (0.6, 0.15)
+# An impact's load has arrived when the 5 ms running mean of the pressure passes this.
+ONSET_THRESHOLD_PA = 500.0
 
 
 def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
@@ -93,7 +95,21 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
             "reference_dry_offset_Pa": offset, "dry_window_s": [t_imp - DRY_BEFORE_S[0], t_imp - DRY_BEFORE_S[1]],
             "run_largest_in_dry_window_Pa": float(np.abs(p[md]).max()) if md.any() else None,
             "reference_impulse_offset_corrected_Pa_s": impulse_ref_corrected,
-            "impulse_error_rel_offset_corrected": impulse / impulse_ref_corrected - 1}
+            "impulse_error_rel_offset_corrected": impulse / impulse_ref_corrected - 1,
+            **impact_onset(t, p, tr, upper[:, 1], t_imp)}
+
+
+def impact_onset(t, p, t_ref, p_ref, t_imp, threshold=ONSET_THRESHOLD_PA):
+    """When the load arrives: the first time in [t_imp - 0.1, t_imp + 0.05] s that the 5 ms running
+    mean passes `threshold`, of the run and of the experiment's upper envelope, less t_imp."""
+    def onset(tt, pp):
+        grid = np.arange(t_imp - 0.1, t_imp + 0.05, 1e-4)
+        mean = np.convolve(np.interp(grid, tt, pp), np.ones(50) / 50, mode="same")
+        above = np.nonzero(mean > threshold)[0]
+        return float(grid[above[0]] - t_imp) if len(above) else None
+    run, ref = onset(t, p), onset(t_ref, p_ref)
+    return {"onset_threshold_Pa": threshold, "onset_s": run, "reference_onset_s": ref,
+            "onset_error_s": run - ref if run is not None and ref is not None else None}
 
 
 def spheric(data, config, ref_dir):
