@@ -40,9 +40,9 @@ enum class SourceDivergence { Mps, DensityRate };
 
 /// Over what time eq. (8) removes the divergence that the last step left in u^n (TimeStepper's
 /// source rate a = u^n / T + (u* - u^n) / dt):
-///  - Step: T = the dt of the step that left it, so all of it goes in one step. Each step then
-///    projects out the particle noise anew, and a run at a quarter of the step projects it four
-///    times as often: more spray, earlier and lower impacts (docs/validation.md, stop 25).
+///  - Step: T = the dt of the step that left it, so all of it goes in one step, and a run at a
+///    quarter of the step removes the particle noise it holds four times as often. (Suspected of
+///    the fixed-dt runs' early spray; TimeScale did not remove it: docs/validation.md, stop 25.)
 ///  - TimeScale: T = max(tau, dt), tau eq. (8)'s density time scale: a share dt / T of it a
 ///    step, the same per second whatever dt the steps take. With dt = tau it is Step.
 /// In still water the standing divergence is T gamma e / ((1 - gamma) tau^2), e = (n - n0) / n0,
