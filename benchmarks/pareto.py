@@ -66,8 +66,9 @@ def variants(suite, scheme="default", spacings=None):
     if scheme == "both":
         return variants(suite, "paper", spacings) + variants(suite, "default", spacings)
     if suite == "schemes":
+        # 2/3 of l0 fits the 0.8 x 0.35 x 0.25 m tanks in whole layers (0.8 would leave 12.5 of water)
         return [(f"{scheme}_l0x{factor:g}", factor, PAPER if scheme == "paper" else [])
-                for factor in (spacings or [1.0, 0.8])]
+                for factor in (spacings or [1.0, 2.0 / 3.0])]
     radii = [("re4.01", ["-mps_re_laplacian", "4.01"]), ("re3.1", ["-mps_re_laplacian", "3.1"]),
              ("re2.1", ["-mps_re_laplacian", "2.1"])]
     solvers = [("rtol1e-8", ["-ppe_ksp_rtol", "1e-8"]), ("rtol1e-6", ["-ppe_ksp_rtol", "1e-6"]),

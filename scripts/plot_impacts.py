@@ -10,8 +10,8 @@ they are; the experiment's file is a 5 ms envelope, so 5 ms compares like with l
 experiment as the band between its 5 ms lower and upper envelopes. With --group, the runs are
 replicates of up to two settings given as labels per run (--labels fixed,fixed,courant,...):
 one colour per label. With --offset-corrected the experiment is drawn less its reading while
-dry before the impact, over [t - 0.6, t - 0.15] s (the sensor's offset: scripts/validate.py's
-DRY_BEFORE_S). Uses Debian's /usr/bin/python3 with numpy and matplotlib.
+dry before the impact, over [t - 0.6, t - 0.15] s (the sensor's offset: metrics.offset_before,
+as scripts/validate.py reads it). Uses Debian's /usr/bin/python3 with numpy and matplotlib.
 """
 import argparse
 import os
@@ -21,22 +21,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpslosh_py import readers  # noqa: E402
+from mpslosh_py.metrics import gridded_running_mean, offset_before  # noqa: E402
 from mpslosh_py.plots import pyplot  # noqa: E402
 
-IMPACTS_S = (2.375, 4.067, 5.672, 7.303)
-REFERENCE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "..", "shared", "validation",
-                         "spheric-test10-roll-sloshing", "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv")
 COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:brown", "tab:olive")
-
-
-def running_mean(t, p, start, end, width_s):
-    """The signal on a 0.1 ms grid over [start, end], as a running mean of width_s (0: as it is)."""
-    grid = np.arange(start, end, 1e-4)
-    values = np.interp(grid, t, p)
-    samples = int(round(width_s / 1e-4))
-    if samples > 1:
-        values = np.convolve(values, np.ones(samples) / samples, mode="same")
-    return grid, values
 
 
 def main():
@@ -46,7 +34,7 @@ def main():
     parser.add_argument("--labels", default=None, help="comma-separated, one per run (default: the folder names)")
     parser.add_argument("--mean-ms", type=float, default=5.0)
     parser.add_argument("--group", action="store_true", help="one colour per distinct label (replicates)")
-    parser.add_argument("--reference", default=REFERENCE)
+    parser.add_argument("--reference-dir", default=readers.VALIDATION_DIR)
     parser.add_argument("--title", default="SPHERIC Test 10, Sensor 1")
     parser.add_argument("--offset-corrected", action="store_true",
                         help="draw the experiment less its dry reading before each impact")
@@ -55,22 +43,19 @@ def main():
     if len(labels) != len(args.runs):
         sys.exit(f"plot_impacts.py: {len(args.runs)} runs but {len(labels)} labels")
     colour_of = {label: COLOURS[k % len(COLOURS)] for k, label in enumerate(dict.fromkeys(labels))}
-    ref = np.loadtxt(args.reference, delimiter=",", comments="#", skiprows=3)
-    upper, lower = ref[ref[:, 2] == 1], ref[ref[:, 2] != 1]
+    ref = readers.spheric_reference(args.reference_dir)
+    upper, lower, midline = ref["upper"], ref["lower"], ref["midline"]
     series = []
     for run in args.runs:
         data = readers.probe_table(run)
         series.append((np.asarray(data["time"]), np.asarray(data["Sensor1"])))
     plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(12, 7))
-    for ax, at in zip(axes.flat, IMPACTS_S):
+    for ax, (at, _) in zip(axes.flat, readers.SPHERIC_IMPACTS):
         start, end = at - 0.1, at + 0.2
         mu, ml = (upper[:, 0] >= start) & (upper[:, 0] <= end), (lower[:, 0] >= start) & (lower[:, 0] <= end)
         grid = upper[mu, 0]
-        offset = 0.0
-        if args.offset_corrected:
-            dry = (upper[:, 0] >= at - 0.6) & (upper[:, 0] <= at - 0.15)
-            offset = 0.5 * float(np.mean(upper[dry, 1] + np.interp(upper[dry, 0], lower[:, 0], lower[:, 1])))
+        offset = offset_before(midline[:, 0], midline[:, 1], at) if args.offset_corrected else 0.0
         ax.fill_between(grid, np.interp(grid, lower[ml, 0], lower[ml, 1]) - offset, upper[mu, 1] - offset, color="0.75",
                         label="experiment (5 ms envelopes)" + (f" less its dry reading {offset:+.0f} Pa"
                                                                if args.offset_corrected else ""))
@@ -78,7 +63,7 @@ def main():
         for (t, p), label in zip(series, labels):
             if t[-1] < end:
                 continue
-            g, v = running_mean(t, p, start, end, args.mean_ms / 1000)
+            g, v = gridded_running_mean(t, p, start, end, args.mean_ms / 1000)
             first = label not in drawn
             ax.plot(g, v, color=colour_of[label], lw=0.8, alpha=0.75 if args.group else 1.0,
                     label=label if first else None)

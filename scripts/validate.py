@@ -38,13 +38,12 @@ import os
 
 import numpy as np
 from mpslosh_py import plots
-from mpslosh_py.metrics import (best_lag, crests_against, envelope_rms_difference, fit_harmonics, peak_summary, period_peaks,
-                                rms_difference, running_mean, upward_crossing_period)
-from mpslosh_py.readers import excitation_omega, read_run
+from mpslosh_py.metrics import (DRY_WINDOW_S, best_lag, crests_against, envelope_rms_difference, fit_harmonics, gridded_running_mean,
+                                offset_before, peak_summary, period_peaks, rms_difference, running_mean,
+                                upward_crossing_period)
+from mpslosh_py.readers import SPHERIC_IMPACTS, VALIDATION_DIR, excitation_omega, read_run, spheric_reference
 from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
 
-DEFAULT_REFERENCE_DIR = os.environ.get("MPSLOSH_VALIDATION_DIR", "/work/shared/validation")
-SPHERIC_IMPACTS = [(2.375, 3683.0), (4.067, 3890.0), (5.672, 2663.0), (7.303, 7148.0)]
 SPHERIC_PERIOD = 1.6366  # s, steady cycles of the measured roll angle (reference README)
 SMOOTHING_S = 0.2  # s, the running mean of the free decay's crossings
 HYSTERESIS = 0.1  # of the largest excursion: a free-decay crossing must swing beyond 10 % of it
@@ -62,9 +61,6 @@ def reference_comparison(t, y, t_ref, y_ref, period, peaks_ref, t0, t1):
 
 # ---------------------------------------------------------------- cases
 
-# Before each impact Sensor 1 is dry (the runs read 0 there): the measured reading over this
-# window, [t - 0.6, t - 0.15] s, is the sensor's offset at that time.
-DRY_BEFORE_S = (0.6, 0.15)
 # An impact's load has arrived when the 5 ms running mean of the pressure passes this.
 ONSET_THRESHOLD_PA = 500.0
 
@@ -73,38 +69,34 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     """An impact's load, steadier than its single largest sample (which moves by a factor of 2 with
     round-off at the coarse spacing: tests/data/roll_spheric10_coarse_impact.json): the impulse over
     [t_imp - before, t_imp + after] and the largest 5 ms mean, of the run and of the measurement
-    (the mean of its 5 ms upper and lower envelopes)."""
+    (the mean of its 5 ms upper and lower envelopes; `ref` as readers.spheric_reference gives it)."""
     m = (t >= t_imp - before) & (t <= t_imp + after)
     bins = np.floor(t[m] / 0.005)
     means = [p[m][bins == b].mean() for b in np.unique(bins)]
-    upper, lower = ref[ref[:, 2] == 1], ref[ref[:, 2] != 1]
-    tr = upper[:, 0]
-    mid = 0.5 * (upper[:, 1] + np.interp(tr, lower[:, 0], lower[:, 1]))
+    tr, mid = ref["midline"][:, 0], ref["midline"][:, 1]
     mr = (tr >= t_imp - before) & (tr <= t_imp + after)
     impulse, impulse_ref = float(np.trapz(p[m], t[m])), float(np.trapz(mid[mr], tr[mr]))
-    # The sensor's zero drifts: dry before each impact (the run reads 0 there) it reads +26, -61,
+    # The sensor's zero drifts: dry before each impact (DRY_WINDOW_S; the run reads 0 there) it reads +26, -61,
     # -104 and -167 Pa before impacts 1-4. Taken as an offset over the impulse window, it is 10-30 %
     # of impacts 2-4's measured impulses; the corrected error is given beside the raw one.
-    dry = (tr >= t_imp - DRY_BEFORE_S[0]) & (tr <= t_imp - DRY_BEFORE_S[1])
-    md = (t >= t_imp - DRY_BEFORE_S[0]) & (t <= t_imp - DRY_BEFORE_S[1])
-    offset = float(mid[dry].mean())
+    offset = offset_before(tr, mid, t_imp, DRY_WINDOW_S)
+    md = (t >= t_imp - DRY_WINDOW_S[0]) & (t <= t_imp - DRY_WINDOW_S[1])
     impulse_ref_corrected = impulse_ref - offset * (before + after)
     return {"impulse_window_s": [t_imp - before, t_imp + after], "impulse_Pa_s": impulse,
             "reference_impulse_Pa_s": impulse_ref, "impulse_error_rel": impulse / impulse_ref - 1,
             "max_5ms_mean_Pa": float(max(means)), "reference_max_5ms_midline_Pa": float(mid[mr].max()),
-            "reference_dry_offset_Pa": offset, "dry_window_s": [t_imp - DRY_BEFORE_S[0], t_imp - DRY_BEFORE_S[1]],
+            "reference_dry_offset_Pa": offset, "dry_window_s": [t_imp - DRY_WINDOW_S[0], t_imp - DRY_WINDOW_S[1]],
             "run_largest_in_dry_window_Pa": float(np.abs(p[md]).max()) if md.any() else None,
             "reference_impulse_offset_corrected_Pa_s": impulse_ref_corrected,
             "impulse_error_rel_offset_corrected": impulse / impulse_ref_corrected - 1,
-            **impact_onset(t, p, tr, upper[:, 1], t_imp)}
+            **impact_onset(t, p, ref["upper"][:, 0], ref["upper"][:, 1], t_imp)}
 
 
 def impact_onset(t, p, t_ref, p_ref, t_imp, threshold=ONSET_THRESHOLD_PA):
     """When the load arrives: the first time in [t_imp - 0.1, t_imp + 0.05] s that the 5 ms running
     mean passes `threshold`, of the run and of the experiment's upper envelope, less t_imp."""
     def onset(tt, pp):
-        grid = np.arange(t_imp - 0.1, t_imp + 0.05, 1e-4)
-        mean = np.convolve(np.interp(grid, tt, pp), np.ones(50) / 50, mode="same")
+        grid, mean = gridded_running_mean(tt, pp, t_imp - 0.1, t_imp + 0.05, 0.005)
         above = np.nonzero(mean > threshold)[0]
         return float(grid[above[0]] - t_imp) if len(above) else None
     run, ref = onset(t, p), onset(t_ref, p_ref)
@@ -114,9 +106,8 @@ def impact_onset(t, p, t_ref, p_ref, t_imp, threshold=ONSET_THRESHOLD_PA):
 
 def spheric(data, config, ref_dir):
     t, p = data["time"], data["Sensor1"]
-    path = os.path.join(ref_dir, "spheric-test10-roll-sloshing", "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv")
-    ref = np.loadtxt(path, delimiter=",", comments="#", skiprows=3)  # 2 comment lines, the header
-    t_ref, p_ref = ref[:, 0], ref[:, 1]
+    ref = spheric_reference(ref_dir)
+    t_ref, p_ref = ref["rows"][:, 0], ref["rows"][:, 1]
     impacts = []
     for t_imp, p_imp in SPHERIC_IMPACTS:
         m = (t >= t_imp - 0.3) & (t <= t_imp + 0.3)
@@ -128,9 +119,9 @@ def spheric(data, config, ref_dir):
                         "peak_error_Pa": float(p[m][k] - p_imp), "peak_error_rel": float(p[m][k] / p_imp - 1),
                         **impact_load(t, p, ref, t_imp)})
     t1 = min(t[-1], t_ref[-1])
-    upper = ref[:, 2] == 1  # even rows: the upper envelope (window maxima)
+    upper = ref["upper"]  # even rows: the upper envelope (window maxima)
     envelope = {"window_s": [0.5, t1], "what": "RMS of run minus measured upper envelopes (5 ms bin maxima)",
-                "rms_difference": envelope_rms_difference(t, p, t_ref[upper], p_ref[upper], 0.5, t1)}
+                "rms_difference": envelope_rms_difference(t, p, upper[:, 0], upper[:, 1], 0.5, t1)}
     metrics = {"Sensor1": {**peak_summary(t, p, SPHERIC_PERIOD), "upper_envelope": envelope,
                            "reference": {**reference_comparison(t, p, t_ref, p_ref, SPHERIC_PERIOD,
                                                                 peak_summary(t_ref, p_ref, SPHERIC_PERIOD)["peaks"],
@@ -304,7 +295,7 @@ def main():
     ap.add_argument("--png", default=None)
     ap.add_argument("--json", default=None)
     ap.add_argument("--compare", default=None, help="another run of the same tank and probes")
-    ap.add_argument("--reference-dir", default=DEFAULT_REFERENCE_DIR)
+    ap.add_argument("--reference-dir", default=VALIDATION_DIR)
     args = ap.parse_args()
     data, summary, config = read_run(args.run)
     family = family_of(summary["case"])

@@ -63,6 +63,28 @@ def running_mean(t, y, width):
     return out
 
 
+def gridded_running_mean(t, y, start, end, width, step=1e-4):
+    """y interpolated on a grid of `step` over [start, end) and averaged over `width` seconds
+    (moving_average; 0 or one step: as interpolated): (grid, values). For signals sampled at a
+    varying dt, such as a Courant-limited run's probes. An even number of samples centres the
+    mean half a step early (0.05 ms for 5 ms at the default step)."""
+    grid = np.arange(start, end, step)
+    values = np.interp(grid, t, y)
+    samples = int(round(width / step))
+    return grid, (moving_average(values, samples) if samples > 1 else values)
+
+
+# Before each SPHERIC impact Sensor 1 is dry (the runs read 0 there) over [t - 0.6, t - 0.15] s.
+DRY_WINDOW_S = (0.6, 0.15)
+
+
+def offset_before(t, y, at, window=DRY_WINDOW_S):
+    """The mean of y over [at - window[0], at - window[1]]: a sensor's reading while it is dry
+    before an event at `at` (SPHERIC's Sensor 1 before an impact), its offset then."""
+    m = (t >= at - window[0]) & (t <= at - window[1])
+    return float(np.mean(y[m]))
+
+
 def mean_half_range(t, y, period, smoothing=0.05):
     """Half the peak-to-peak range of each window [k period, (k + 1) period), k >= 1, of the
     moving average over `smoothing` seconds (so that particle noise does not set the extremes),

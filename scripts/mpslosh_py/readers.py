@@ -8,6 +8,11 @@ import csv
 import json
 import os
 
+# The reference data of ../shared/validation (each folder's README says what and how).
+VALIDATION_DIR = os.environ.get("MPSLOSH_VALIDATION_DIR", "/work/shared/validation")
+# SPHERIC Test 10's Sensor-1 impacts in the measured run: (time s, peak Pa)
+SPHERIC_IMPACTS = ((2.375, 3683.0), (4.067, 3890.0), (5.672, 2663.0), (7.303, 7148.0))
+
 
 def probes_path(run_or_file):
     """probes.csv of a run folder, or the file itself."""
@@ -162,3 +167,16 @@ def checkpoint_particles(path):
         g = f["particles"]
         order = np.argsort(g["id"][:])
         return {k: g[k][:][order] for k in ("id", "position", "velocity", "pressure", "kind")}
+
+
+def spheric_reference(validation_dir=VALIDATION_DIR):
+    """SPHERIC Test 10's measured Sensor 1 (its 5 ms envelopes) as numpy arrays: the rows of the
+    time-sorted file (t, p, even_row), its upper envelope (even rows), its lower envelope, and
+    the midline (the mean of the two, at the upper envelope's times) as (t, p)."""
+    import numpy as np
+    path = os.path.join(validation_dir, "spheric-test10-roll-sloshing",
+                        "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv")
+    rows = np.loadtxt(path, delimiter=",", comments="#", skiprows=3)  # 2 comment lines, the header
+    upper, lower = rows[rows[:, 2] == 1], rows[rows[:, 2] != 1]
+    midline = np.column_stack([upper[:, 0], 0.5 * (upper[:, 1] + np.interp(upper[:, 0], lower[:, 0], lower[:, 1]))])
+    return {"rows": rows, "upper": upper, "lower": lower, "midline": midline}

@@ -206,6 +206,38 @@ def test_running_means():
     assert np.allclose(same, [2 / 3] + [1.0] * 8 + [2 / 3]), same  # zero-padded ends
 
 
+def test_gridded_running_mean_of_an_unevenly_sampled_line_and_a_dry_offset():
+    # a line sampled at a varying step, as a Courant-limited run's probes are: the gridded mean
+    # keeps it away from the zero-padded ends; the offset is the mean over the window before `at`
+    t = np.cumsum(np.r_[0.0, np.where(np.arange(400) % 2, 1e-3, 3e-3)])
+    line = 5.0 * t - 2.0
+    grid, mean = metrics.gridded_running_mean(t, line, 0.1, 0.7, 0.005)
+    assert len(grid) == 6000 and near(grid[1] - grid[0], 1e-4, 1e-12), (len(grid), grid[:2])
+    inner = slice(50, -50)
+    # an even window (50 samples) is centred half a grid step early: the mean is the line there
+    expected = 5.0 * (grid[inner] - 0.5e-4) - 2.0
+    assert np.allclose(mean[inner], expected, atol=1e-9), np.max(np.abs(mean[inner] - expected))
+    _, raw = metrics.gridded_running_mean(t, line, 0.1, 0.7, 0.0)  # no width: as interpolated
+    assert np.allclose(raw, 5.0 * grid - 2.0)
+    step = np.where(t < 0.6, -100.0, 2000.0)  # dry at -100 Pa, then an impact
+    assert near(metrics.offset_before(t, step, 0.7), -100.0, 1e-12)  # over [0.1, 0.55]: dry only
+    assert -100.0 < metrics.offset_before(t, step, 0.9) < 2000.0  # over [0.3, 0.75]: both
+
+
+def test_spheric_reference_splits_the_envelopes():
+    folder = os.path.join(TMP, "validation", "spheric-test10-roll-sloshing")
+    rows = "\n".join(f"{0.0025 * k:.4f},{(100.0 if k % 2 == 0 else -100.0) + k},{1 if k % 2 == 0 else 0}" for k in range(8))
+    write(os.path.join(folder, "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv"),
+          "# a comment\n# another\ntime_s,pressure_Pa,even_row\n" + rows + "\n")
+    ref = readers.spheric_reference(os.path.join(TMP, "validation"))
+    assert ref["rows"].shape == (8, 3) and ref["upper"].shape == (4, 3) and ref["lower"].shape == (4, 3)
+    assert np.all(ref["upper"][:, 2] == 1) and np.all(ref["lower"][:, 2] == 0)
+    # the midline at the upper envelope's times: (100 + k) and the lower envelope interpolated
+    # between its neighbours (-100 + k -/+ 1), whose mean is -100 + k: the midline is k
+    assert np.allclose(ref["midline"][1:, 1], ref["upper"][1:, 0] / 0.0025), ref["midline"]
+    assert [t for t, _ in readers.SPHERIC_IMPACTS] == [2.375, 4.067, 5.672, 7.303]
+
+
 def test_local_extrema_of_a_sine():
     T, dt = 0.8, 0.001
     t = np.arange(0, 4, dt)
