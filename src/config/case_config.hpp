@@ -63,7 +63,7 @@ struct MpsParameters {
   double density_time_scale = 0.0; ///< s; tau of eq. 8's density term (0: time.dt), fixed whatever dt a step takes
   bool density_compression_only = false; ///< eq. 8's density term only where n* > n0
   SourceDivergence source_divergence = SourceDivergence::Mps; ///< eq. 8's divergence term
-  DivergenceRelaxation divergence_relaxation = DivergenceRelaxation::Step; ///< how u^n's divergence leaves eq. 8
+  DivergenceRelaxation divergence_relaxation = DivergenceRelaxation::TimeScale; ///< how u^n's divergence leaves eq. 8
   double surface_low = 0.0;  ///< n/n0 below which a particle is surface (paper sec. 2.5)
   double surface_high = 0.0; ///< n/n0 at or above which a particle is interior
   double surface_asymmetry = 0.0; ///< |F| threshold as a fraction of |F|0, paper eq. 11

@@ -346,7 +346,7 @@ void addMps(std::vector<CaseKey> &keys) {
       std::vector<SourceDivergence>{SourceDivergence::Mps, SourceDivergence::DensityRate},
       [](auto &c) -> auto & { return c.mps.source_divergence; }));
   keys.push_back(boundChoice(
-      choice("mps.divergence_relaxation", "step",
+      choice("mps.divergence_relaxation", "time_scale",
              {{"step", "the divergence the last step left in u^n is removed in one step"},
               {"time_scale", "it relaxes over max(tau, dt), tau the density term's time scale: as much per second "
                              "whatever dt the steps take"}},

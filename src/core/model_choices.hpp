@@ -40,16 +40,17 @@ enum class SourceDivergence { Mps, DensityRate };
 
 /// Over what time eq. (8) removes the divergence that the last step left in u^n (TimeStepper's
 /// source rate a = u^n / T + (u* - u^n) / dt):
+///  - TimeScale (the default since stop 26): T = max(tau, dt), tau eq. (8)'s density time scale:
+///    a share dt / T of it a step, the same per second whatever dt the steps take. With dt = tau
+///    it is Step. A fixed dt of 5e-4 s then gives SPHERIC's impacts 2-4 within 10 % of the
+///    Courant-limited run's (docs/validation.md, stops 25 and 26).
 ///  - Step: T = the dt of the step that left it, so all of it goes in one step, and a run at a
 ///    quarter of the step removes the particle noise it holds four times as often: its SPHERIC
-///    impacts come early and spread out (docs/validation.md, stop 25).
-///  - TimeScale: T = max(tau, dt), tau eq. (8)'s density time scale: a share dt / T of it a
-///    step, the same per second whatever dt the steps take. With dt = tau it is Step. A fixed
-///    dt of 5e-4 s then gives SPHERIC's impacts 2-4 within 10 % of the Courant-limited run's.
+///    impacts come early and spread out.
 /// In still water the standing divergence is T gamma e / ((1 - gamma) tau^2), e = (n - n0) / n0,
-/// whose share of the source cancels the density term's. Under Step it follows dt: after a change
-/// the first step is right and the second is off by the density term times (dt_before /
-/// dt_after - 1). Under TimeScale it stays put for any dt up to tau.
+/// whose share of the source cancels the density term's. Under TimeScale it stays put for any dt
+/// up to tau. Under Step it follows dt: after a change the first step is right and the second is
+/// off by the density term times (dt_before / dt_after - 1).
 enum class DivergenceRelaxation { Step, TimeScale };
 
 /// T of DivergenceRelaxation, in seconds.

@@ -456,7 +456,7 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &p = m_particles.pressure();
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.solvesPressure(i) || m_particles.surface()[i]) continue;
-    // the mixed source of eq. (8) (MixedSource) of the rate a = u^n / dt_prev + (u* - u^n) / dt
+    // the mixed source of eq. (8) (MixedSource) of the rate a = u^n / T + (u* - u^n) / dt
     // (a = f at walls and dummies), less the known share of eq. (6): dummies (the Neumann extrapolation), surface neighbours
     // (the Dirichlet pressure) and, with mps.surface_condition completed or half_layer, the
     // neighbours the row lacks beyond the free surface
