@@ -4,14 +4,18 @@
 At the coarse spacing a single run's impact peak moves by tens of per cent with round-off
 (docs/validation.md), so one run against one run cannot say whether two settings differ. Each
 group's impacts are the median over its replicates; the spread (smallest and largest replicate
-against that median) says how far a single run can be trusted. The runs must have been through
-`scripts/validate.py RUN` (which writes RUN/validation.json).
+against that median) says how far a single run can be trusted. With --bootstrap N the ratio of
+the medians gets an interval: both groups are resampled with replacement N times and the central
+90 % of the resampled ratios is printed, so a criterion such as "within 10 %" can be read against
+what the replicates allow. The runs must have been through `scripts/validate.py RUN` (which
+writes RUN/validation.json).
 
-  scripts/compare_impacts.py RUN_A1 RUN_A2 ... --against RUN_B1 RUN_B2 ... [--names A B]
+  scripts/compare_impacts.py RUN_A1 RUN_A2 ... --against RUN_B1 RUN_B2 ... [--names A B] [--bootstrap 2000]
 """
 import argparse
 import json
 import os
+import random
 import statistics
 
 FIGURES = (("peak_Pa", "peak", "Pa"), ("impulse_Pa_s", "impulse", "Pa s"), ("max_5ms_mean_Pa", "5 ms max", "Pa"))
@@ -39,6 +43,20 @@ def spread_percent(figure):
     return 100 * (low / median - 1), 100 * (high / median - 1)
 
 
+def bootstrap_ratio_interval(values_a, values_b, draws, level=0.9, seed=1):
+    """The central `level` share of median(A*) / median(B*) - 1, in %, over `draws` resamplings
+    with replacement of each group (a fixed seed: the same runs give the same interval)."""
+    rng = random.Random(seed)
+    ratios = sorted(statistics.median(rng.choices(values_a, k=len(values_a))) /
+                    statistics.median(rng.choices(values_b, k=len(values_b))) - 1 for _ in range(draws))
+    tail = (1 - level) / 2
+    return 100 * ratios[int(tail * (draws - 1))], 100 * ratios[int(round((1 - tail) * (draws - 1)))]
+
+
+def impact_values(impacts_per_run, key, t):
+    return [run[t][key] for run in impacts_per_run if t in run]
+
+
 def comparison_rows(group_a, group_b):
     """Rows (impact, figure, median A, spread A, median B, spread B, A / B - 1 in %)."""
     rows = []
@@ -54,17 +72,26 @@ def main():
     parser.add_argument("runs", nargs="+", help="the first group's run folders")
     parser.add_argument("--against", nargs="+", required=True, help="the second group's run folders")
     parser.add_argument("--names", nargs=2, default=("A", "B"), help="the two groups' names")
+    parser.add_argument("--bootstrap", type=int, default=0, metavar="N",
+                        help="add the 90 %% interval of the ratio of medians over N resamplings")
     args = parser.parse_args()
     group_a = [read_impacts(r) for r in args.runs]
     group_b = [read_impacts(r) for r in args.against]
     a, b = args.names
     print(f"{a}: {len(group_a)} runs; {b}: {len(group_b)} runs; median (spread of the replicates)")
-    print(f"| impact | figure | {a} | {b} | {a} / {b} |")
-    print("|---|---|---|---|---|")
+    interval = f" | 90 % interval ({args.bootstrap} resamplings)" if args.bootstrap else ""
+    print(f"| impact | figure | {a} | {b} | {a} / {b}{interval} |")
+    print("|---|---|---|---|---|" + ("---|" if args.bootstrap else ""))
+    keys = {name: key for key, name, _ in FIGURES}
     for n, t, name, unit, fa, fb, ratio in comparison_rows(group_a, group_b):
         sa, sb = spread_percent(fa), spread_percent(fb)
+        cell = ""
+        if args.bootstrap:
+            low, high = bootstrap_ratio_interval(impact_values(group_a, keys[name], t),
+                                                 impact_values(group_b, keys[name], t), args.bootstrap)
+            cell = f" | {low:+.0f} to {high:+.0f} %"
         print(f"| {n} ({t:.3f} s) | {name} ({unit}) | {fa[0]:.1f} ({sa[0]:+.0f}, {sa[1]:+.0f} %) | "
-              f"{fb[0]:.1f} ({sb[0]:+.0f}, {sb[1]:+.0f} %) | {ratio:+.1f} % |")
+              f"{fb[0]:.1f} ({sb[0]:+.0f}, {sb[1]:+.0f} %) | {ratio:+.1f} %{cell} |")
 
 
 if __name__ == "__main__":

@@ -416,6 +416,12 @@ def test_impact_groups_compare_medians():
     assert rows["peak"][4] == (200.0, 100.0, 300.0) and abs(rows["peak"][6]) < 1e-12, rows["peak"]
     assert compare_impacts.spread_percent(rows["peak"][4]) == (-50.0, 50.0)
     assert abs(rows["impulse"][6] - 10.0) < 1e-9, rows["impulse"]  # 11 against 10
+    # a group twice another, replicate by replicate: every resampled ratio of medians is +100 %
+    assert compare_impacts.bootstrap_ratio_interval([2.0, 2.0, 2.0], [1.0, 1.0], 200) == (100.0, 100.0)
+    # spread replicates: the interval holds the ratio of the medians (200 / 200) and is wide
+    low, high = compare_impacts.bootstrap_ratio_interval([100.0, 300.0, 200.0], [150.0, 250.0], 2000)
+    assert low < 0.0 < high and low <= -25.0 and high >= 33.0, (low, high)
+    assert compare_impacts.bootstrap_ratio_interval([100.0, 300.0, 200.0], [150.0, 250.0], 2000) == (low, high)
 
 
 # ---------------------------------------------------------------- lattice stability
