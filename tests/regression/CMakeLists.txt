@@ -94,8 +94,8 @@ endif()
 
 # A validation case as a regression: the coarse SPHERIC Test 10 run's second Sensor-1 impact: its
 # impulse, 5 ms envelope maximum and centroid time within the stored bands (the .json gives the
-# spread of five runs that differ by round-off; the single largest sample moved from 1760 to 4401 Pa
-# among them, so it is printed, not checked).
+# spread of five runs that differ by round-off; the single largest sample moved from 2186 to 3863 Pa
+# among them, so it is printed, not checked). Regenerate with scripts/make_impact_reference.py.
 add_test(NAME regression-np2-spheric10-impact
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
                  ${MPS_CHECK} peak --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
