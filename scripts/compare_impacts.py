@@ -28,12 +28,17 @@ def read_impacts(run):
     return {round(i["reference_time_s"], 3): i for i in sensor["reference"]["impacts"]}
 
 
+def impact_values(impacts_per_run, key, t):
+    """Figure `key` of the impact at time t, for each run that reaches it."""
+    return [run[t][key] for run in impacts_per_run if t in run]
+
+
 def group_figures(impacts_per_run, key):
     """Per impact time: (median, smallest, largest) of figure `key` over the runs that reach it."""
     times = sorted(set().union(*impacts_per_run))
     out = {}
     for t in times:
-        values = [run[t][key] for run in impacts_per_run if t in run]
+        values = impact_values(impacts_per_run, key, t)
         out[t] = (statistics.median(values), min(values), max(values))
     return out
 
@@ -51,10 +56,6 @@ def bootstrap_ratio_interval(values_a, values_b, draws, level=0.9, seed=1):
                     statistics.median(rng.choices(values_b, k=len(values_b))) - 1 for _ in range(draws))
     tail = (1 - level) / 2
     return 100 * ratios[int(tail * (draws - 1))], 100 * ratios[int(round((1 - tail) * (draws - 1)))]
-
-
-def impact_values(impacts_per_run, key, t):
-    return [run[t][key] for run in impacts_per_run if t in run]
 
 
 def comparison_rows(group_a, group_b):
