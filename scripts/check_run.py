@@ -130,6 +130,41 @@ def check_dt_change(args):
     return checks
 
 
+# Eq. 8's model choices that the step must use: (option, choices, options that make them differ).
+# divergence_relaxation differs only when tau is not dt; with tau = 2 dt the two read 1888.6 and
+# 1887.3 Pa at step 2 of hydrostatic_coarse (mps, density_rate: 1889.4 and 1889.6 Pa).
+MODEL_CHOICES = (("-mps_divergence_relaxation", ("step", "time_scale"), ["-mps_density_time_scale", "2e-3"]),
+                 ("-mps_source_divergence", ("mps", "density_rate"), []))
+
+
+def check_model_choices(args):
+    """Each model choice reaches the step: still water for 20 steps under each choice of an option
+    gives another probe history (by more than the CSV's 0.001 Pa) and stays within 1 % of
+    rho g (d - z) at every step."""
+    os.makedirs(args.out, exist_ok=True)
+    expected = args.density * args.gravity * (args.depth - args.z)
+    checks = []
+    for option, choices, extra in MODEL_CHOICES:
+        histories = {}
+        for choice in choices:
+            out = os.path.join(args.out, f"{option.lstrip('-')}_{choice}")
+            result = run(args, [args.case, "-output_dir", out, "-time_end", "0.02", option, choice] + extra, timeout=600)
+            checks.append((f"{option} {choice}: run exits 0", result.returncode == 0, result.stderr[-300:]))
+            if result.returncode == 0:
+                histories[choice] = read_probe(os.path.join(out, "probes.csv"), "P")[1]
+        if len(histories) < len(choices):
+            continue
+        first, second = (histories[c] for c in choices)
+        difference = max(abs(a - b) for a, b in zip(first, second))
+        checks.append((f"{option}: {choices[0]} and {choices[1]} give other pressures", difference > 0.01,
+                       f"largest difference {difference:.3f} Pa over {len(first)} steps"))
+        for choice, p in histories.items():
+            worst = max(abs(v / expected - 1) for v in p)
+            checks.append((f"{option} {choice}: still water within 1 % of rho g (d - z)", worst <= 0.01,
+                           f"worst {100 * worst:.2f} % of {expected:.1f} Pa"))
+    return checks
+
+
 def read_energy(folder):
     columns = probe_columns(os.path.join(folder, "energy.csv"))
     return {name: values for name, values in columns.items()}
@@ -450,7 +485,7 @@ def check_stress(args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "errors", "reference", "peak", "energy", "stress"])
+    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "choices", "errors", "reference", "peak", "energy", "stress"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -466,7 +501,7 @@ def main():
     parser.add_argument("--gravity", type=float, default=9.81)
     args = parser.parse_args()
     args.extra = args.run_options.split()
-    modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "errors": check_errors, "reference": check_reference, "peak": check_peak,
+    modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "choices": check_model_choices, "errors": check_errors, "reference": check_reference, "peak": check_peak,
              "energy": check_energy, "stress": check_stress}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:

@@ -22,6 +22,15 @@ add_test(NAME regression-np2-dt-change
                  --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/dt_change)
 set_tests_properties(regression-np2-dt-change PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 
+# Eq. 8's model choices reach the step (mps.divergence_relaxation, mps.source_divergence): each
+# choice gives another still-water pressure history, and every one stays within 1 % of
+# rho g (d - z). A build whose oldDivergenceTime ignored the choice failed it (0.000 Pa apart).
+add_test(NAME regression-np2-model-choices
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} choices --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/model_choices)
+set_tests_properties(regression-np2-model-choices PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+
 # output.energy_budget (issue 12): the terms add up to the energy's change at every step, and a
 # restart continues the budget.
 add_test(NAME regression-np2-energy-budget
