@@ -10,7 +10,12 @@ the medians gets an interval: both groups are resampled with replacement N times
 what the replicates allow. The runs must have been through `scripts/validate.py RUN` (which
 writes RUN/validation.json).
 
+With --experiment each group's medians against the measured impacts follow (validate.py's
+errors per impact: peak, time, impulse raw and against the experiment less its dry offset,
+onset), so both groups are also judged against the reference.
+
   scripts/compare_impacts.py RUN_A1 RUN_A2 ... --against RUN_B1 RUN_B2 ... [--names A B] [--bootstrap 2000]
+                             [--experiment]
 """
 import argparse
 import json
@@ -58,6 +63,29 @@ def bootstrap_ratio_interval(values_a, values_b, draws, level=0.9, seed=1):
     return 100 * ratios[int(tail * (draws - 1))], 100 * ratios[int(round((1 - tail) * (draws - 1)))]
 
 
+# validate.py's per-impact errors against the experiment: (key, name, scale, format)
+ERRORS = (("peak_error_rel", "peaks", 100, "{:+.0f} %"), ("time_error_s", "times", 1, "{:+.3f} s"),
+          ("impulse_error_rel", "impulses raw", 100, "{:+.0f} %"),
+          ("impulse_error_rel_offset_corrected", "impulses against the experiment less its dry offset", 100, "{:+.0f} %"),
+          ("onset_s", "onsets (5 ms mean > 500 Pa, less the measured peak's time)", 1000, "{:+.0f} ms"))
+
+
+def experiment_lines(name, impacts_per_run):
+    """One line per error of ERRORS: the medians over the runs, impact by impact, and for the
+    relative ones the mean of their magnitudes."""
+    times = sorted(set().union(*impacts_per_run))
+    lines = []
+    for key, label, scale, fmt in ERRORS:
+        # an onset is None where the load never passes the threshold, an older validation.json lacks a key
+        values = [[v for v in impact_values([r for r in impacts_per_run if key in r.get(t, {})], key, t) if v is not None]
+                  for t in times]
+        medians = [scale * statistics.median(v) if v else None for v in values]
+        known = [abs(m) for m in medians if m is not None]
+        mean = f" (mean of magnitudes {statistics.fmean(known):.1f} %)" if scale == 100 and known else ""
+        lines.append(f"{name}, {label}: " + ", ".join("-" if m is None else fmt.format(m) for m in medians) + mean)
+    return lines
+
+
 def comparison_rows(group_a, group_b):
     """Rows (impact, figure, median A, spread A, median B, spread B, A / B - 1 in %)."""
     rows = []
@@ -73,6 +101,8 @@ def main():
     parser.add_argument("runs", nargs="+", help="the first group's run folders")
     parser.add_argument("--against", nargs="+", required=True, help="the second group's run folders")
     parser.add_argument("--names", nargs=2, default=("A", "B"), help="the two groups' names")
+    parser.add_argument("--experiment", action="store_true",
+                        help="also each group's medians of the errors against the measured impacts")
     parser.add_argument("--bootstrap", type=int, default=0, metavar="N",
                         help="add the 90 %% interval of the ratio of medians over N resamplings")
     args = parser.parse_args()
@@ -93,6 +123,10 @@ def main():
             cell = f" | {low:+.0f} to {high:+.0f} %"
         print(f"| {n} ({t:.3f} s) | {name} ({unit}) | {fa[0]:.1f} ({sa[0]:+.0f}, {sa[1]:+.0f} %) | "
               f"{fb[0]:.1f} ({sb[0]:+.0f}, {sb[1]:+.0f} %) | {ratio:+.1f} %{cell} |")
+    if args.experiment:
+        print(f"against the experiment, medians over the runs, impacts 1-{len(set().union(*group_a, *group_b))}:")
+        for line in experiment_lines(a, group_a) + experiment_lines(b, group_b):
+            print("  " + line)
 
 
 if __name__ == "__main__":

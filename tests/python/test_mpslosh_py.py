@@ -422,6 +422,15 @@ def test_impact_groups_compare_medians():
     low, high = compare_impacts.bootstrap_ratio_interval([100.0, 300.0, 200.0], [150.0, 250.0], 2000)
     assert low < 0.0 < high and low <= -25.0 and high >= 33.0, (low, high)
     assert compare_impacts.bootstrap_ratio_interval([100.0, 300.0, 200.0], [150.0, 250.0], 2000) == (low, high)
+    # against the experiment: medians of validate.py's errors; a missing onset leaves "-"
+    def errors(peak, onset):
+        return {4.067: {"peak_error_rel": peak, "time_error_s": 0.01, "impulse_error_rel": peak / 2,
+                        "impulse_error_rel_offset_corrected": -peak / 2, "onset_s": onset}}
+    lines = compare_impacts.experiment_lines("G", [errors(0.1, -0.02), errors(-0.3, None), errors(0.2, -0.04)])
+    assert lines[0] == "G, peaks: +10 % (mean of magnitudes 10.0 %)", lines[0]
+    assert lines[2] == "G, impulses raw: +5 % (mean of magnitudes 5.0 %)", lines[2]
+    assert lines[4].endswith(": -30 ms"), lines[4]
+    assert compare_impacts.experiment_lines("G", [errors(0.1, None)])[4].endswith(": -"), "no onset at all"
 
 
 # ---------------------------------------------------------------- lattice stability
