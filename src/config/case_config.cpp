@@ -2,6 +2,7 @@
 
 #include "config/case_key.hpp"
 #include "config/option_reader.hpp"
+#include "core/dimensions.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -130,11 +131,13 @@ void readFluid(const OptionReader &in, CaseConfig &c) {
 }
 
 void checkSpacingAndTime(const CaseConfig &c) {
-  const double smallest = std::fmin(c.tank_size.x, std::fmin(c.tank_size.y, c.tank_size.z));
+  double smallest = 1e300; // over the resolved sides: a 2D run ignores the width
+  for (int d = 0; d < 3; ++d)
+    if (resolvesAxis(c.dimensions, d)) smallest = std::fmin(smallest, c.tank_size[d]);
   require(c.spacing <= smallest / 4, "particles.spacing " + str(c.spacing) +
                                          " is too coarse: the smallest tank side holds fewer than 4 particles");
   for (int d = 0; d < 3; ++d)
-    require(c.fluid_hi[d] - c.fluid_lo[d] >= c.spacing * (1 - 1e-9),
+    require(!resolvesAxis(c.dimensions, d) || c.fluid_hi[d] - c.fluid_lo[d] >= c.spacing * (1 - 1e-9),
             std::string("the fluid is thinner than one particle spacing along ") + "xyz"[d]);
   require(c.dt <= c.time_end, "time.dt " + str(c.dt) + " exceeds time.end " + str(c.time_end));
   // the Courant limit lets a particle move courant l0 in a step; the halo holds 0.5 (skin - list skin) l0
@@ -167,13 +170,32 @@ void readMotionFile(const OptionReader &in, CaseConfig &c) {
                 " and by motion." + kDofNames[d] + ".amplitude");
 }
 
+/// True for the DOFs that keep the x-z plane: surge (0), heave (2), pitch (4).
+bool movesInPlane(int dof) { return dof == 0 || dof == 2 || dof == 4; }
+
 void readMotion(const OptionReader &in, CaseConfig &c) {
   for (int d = 0; d < kDofCount; ++d) {
     const std::string base = std::string("motion.") + kDofNames[d];
     if (c.motion.dof[d].amplitude != 0.0)
       require(c.motion.dof[d].omega > 0, base + ".amplitude is set but no omega: give " + base + ".omega or motion.omega");
+    require(c.dimensions == 3 || movesInPlane(d) || c.motion.dof[d].amplitude == 0.0,
+            base + ".amplitude is set, but tank.dimensions 2 runs the x-z plane: only surge, heave and pitch move it");
   }
   if (in.has("motion.file")) readMotionFile(in, c);
+  for (int d = 0; d < kDofCount; ++d)
+    require(c.dimensions == 3 || movesInPlane(d) || !c.motion.fromTable(d),
+            "motion.file " + c.motion.table.path + " has a " + kDofNames[d] +
+                " column, but tank.dimensions 2 runs the x-z plane: only surge, heave and pitch move it");
+}
+
+/// A 2D run's probe must not lie on a y wall, which the x-z plane does not have.
+void requireNoYWallProbe(const CaseConfig &c, const Probe &p) {
+  double nearest_resolved = 1e300;
+  for (int d : {0, 2}) nearest_resolved = std::min({nearest_resolved, p.position[d], c.tank_size[d] - p.position[d]});
+  const double nearest_y = std::min(p.position.y, c.tank_size.y - p.position.y);
+  require(nearest_y > 0.5 * c.spacing || nearest_resolved <= 0.5 * c.spacing,
+          "probe '" + p.name + "' lies on the y wall at y = " + str(p.position.y) +
+              ", which tank.dimensions 2 (the x-z plane) does not have: put it on an x or z wall");
 }
 
 void readProbes(const OptionReader &in, CaseConfig &c) {
@@ -184,6 +206,10 @@ void readProbes(const OptionReader &in, CaseConfig &c) {
       require(p.position[d] >= -1e-9 && p.position[d] <= c.tank_size[d] + 1e-9,
               "probe '" + probe_name + "' at " + "xyz"[d] + " = " + str(p.position[d]) + " lies outside the tank [0, " +
                   str(c.tank_size[d]) + "]");
+    if (c.dimensions == 2) {
+      requireNoYWallProbe(c, p);
+      p.position.y = c.planeY(); // the plane's particles all stand there
+    }
     c.probes.push_back(p);
   }
 }
@@ -194,7 +220,8 @@ void requireWallProbes(const CaseConfig &c) {
   if (c.probe_mode != ProbeMode::Wall) return;
   for (const Probe &p : c.probes) {
     double nearest = 1e300;
-    for (int d = 0; d < 3; ++d) nearest = std::min({nearest, p.position[d], c.tank_size[d] - p.position[d]});
+    for (int d = 0; d < 3; ++d)
+      if (resolvesAxis(c.dimensions, d)) nearest = std::min({nearest, p.position[d], c.tank_size[d] - p.position[d]});
     require(nearest <= 0.5 * c.spacing, "probe '" + p.name + "' lies " + str(nearest) +
                                             " m from the nearest tank wall: a wall probe (output.probe_mode wall) "
                                             "must lie on a wall, within l0/2; or use output.probe_mode sphere");
@@ -209,7 +236,7 @@ void readGauges(const OptionReader &in, CaseConfig &c) {
       require(xy[d] >= -1e-9 && xy[d] <= c.tank_size[d] + 1e-9,
               "gauge '" + gauge_name + "' at " + "xy"[d] + " = " + str(xy[d]) + " lies outside the tank [0, " +
                   str(c.tank_size[d]) + "]");
-    c.gauges.push_back({gauge_name, xy[0], xy[1]});
+    c.gauges.push_back({gauge_name, xy[0], c.dimensions == 2 ? c.planeY() : xy[1]});
   }
 }
 

@@ -84,6 +84,7 @@ struct CaseConfig {
   std::string case_name; ///< file name without folder and extension
 
   Vec3 tank_size;        ///< length (x), width (y), height (z)
+  int dimensions = 0;    ///< tank.dimensions: 3, or 2 (the x-z plane; core/dimensions.hpp)
   Vec3 fluid_lo, fluid_hi; ///< initial block of fluid, tank frame
   double density = 0.0;
   double viscosity = 0.0; ///< kinematic
@@ -121,6 +122,8 @@ struct CaseConfig {
   std::vector<SolverOption> solver_options; ///< the ppe.* options as given (case file and command line)
 
   long stepCount() const; ///< steps at the fixed dt (the Courant limit may need more)
+  /// y of every particle, probe and gauge of a 2D run (tank.dimensions 2): the mid-breadth.
+  double planeY() const { return 0.5 * tank_size.y; }
 };
 
 /// Every key at its default (the key table's); required and derived keys stay zero (tests).

@@ -143,6 +143,10 @@ void addTankAndFluid(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.tank_size.y; }));
   keys.push_back(bound(requiredNumber("tank.height", "m", positive(), "tank extent along z"),
                        [](auto &c) -> auto & { return c.tank_size.z; }));
+  keys.push_back(bound(wholeNumber("tank.dimensions", "-", 3, between(2, false, 3, false),
+                                   "3, or 2: the x-z plane only (tank.width and the y of probes and gauges "
+                                   "ignored; surge, heave and pitch motion; energies per metre of breadth)"),
+                       [](auto &c) -> auto & { return c.dimensions; }));
   CaseKey depth = numberWithDefaultText("fluid.depth", "m", "required: this or `fluid.box`", positive(),
                                 "still water from z = 0 to this depth (below tank.height)");
   keys.push_back(depth);

@@ -1,5 +1,7 @@
 #include "motion/tank_lattice.hpp"
 
+#include "core/dimensions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,25 +12,31 @@ int TankLattice::layersFor(double re) { return 1 + static_cast<int>(std::floor(r
 
 TankLattice::TankLattice(const CaseConfig &config)
     : m_spacing(config.spacing), m_layers(layersFor(std::max(config.mps.re_gradient, config.mps.re_laplacian))),
-      m_side(config.tank_size), m_fluid_lo(config.fluid_lo), m_fluid_hi(config.fluid_hi) {
+      m_dimensions(config.dimensions), m_side(config.tank_size), m_fluid_lo(config.fluid_lo),
+      m_fluid_hi(config.fluid_hi) {
   for (int d = 0; d < 3; ++d) {
-    m_interior[d] = std::max(1, static_cast<int>(std::floor(m_side[d] / m_spacing + 1e-6)));
+    m_interior[d] = resolves(d) ? std::max(1, static_cast<int>(std::floor(m_side[d] / m_spacing + 1e-6))) : 1;
     // x and y: the misfit is shared by the two walls; z: the fluid stands on the floor
     m_offset[d] = d < 2 ? 0.5 * sideMisfit(d) * m_spacing : 0.0;
   }
 }
 
+bool TankLattice::resolves(int axis) const { return resolvesAxis(m_dimensions, axis); }
+
+int TankLattice::pointsAlong(int axis) const { return resolves(axis) ? m_interior[axis] + 2 * m_layers : 1; }
+
 Vec3 TankLattice::boundsLow() const {
   const double w = m_layers * m_spacing;
-  return {-w, -w, -w};
+  return {-w, resolves(1) ? -w : 0.5 * m_side.y, -w};
 }
 
 Vec3 TankLattice::boundsHigh() const {
   const double w = m_layers * m_spacing;
-  return {m_side.x + w, m_side.y + w, m_side.z + w};
+  return {m_side.x + w, resolves(1) ? m_side.y + w : 0.5 * m_side.y, m_side.z + w};
 }
 
 double TankLattice::coordinate(int axis, int index) const {
+  if (!resolves(axis)) return 0.5 * m_side[axis]; // the plane of a 2D run: CaseConfig::planeY()
   const int i = index - m_layers;
   if (i < 0) return (i + 0.5) * m_spacing;
   if (i < m_interior[axis]) return (i + 0.5) * m_spacing + m_offset[axis];
@@ -36,19 +44,23 @@ double TankLattice::coordinate(int axis, int index) const {
 }
 
 int TankLattice::layerOf(int axis, int index) const {
+  if (!resolves(axis)) return -1;
   const int i = index - m_layers;
   if (i < 0) return -i - 1;
   if (i < m_interior[axis]) return -1;
   return i - m_interior[axis];
 }
 
-double TankLattice::sideMisfit(int axis) const { return m_side[axis] / m_spacing - m_interior[axis]; }
+double TankLattice::sideMisfit(int axis) const {
+  return resolves(axis) ? m_side[axis] / m_spacing - m_interior[axis] : 0.0;
+}
 
 bool TankLattice::fluidSpansSide(int axis) const {
   return m_fluid_lo[axis] <= 0 && m_fluid_hi[axis] >= m_side[axis] * (1 - 1e-12);
 }
 
 double TankLattice::fluidShortfall(int axis) const {
+  if (!resolves(axis)) return 0.0;
   const double eps = 1e-6;
   const double first = std::ceil((m_fluid_lo[axis] - m_offset[axis]) / m_spacing - eps);
   const double end =
@@ -107,6 +119,7 @@ LatticeCounts TankLattice::count() const {
   std::int64_t interior = 1, first_shell = 1, all = 1, fluid = 1;
   const double eps = 1e-9 * m_spacing, h = 0.5 * m_spacing;
   for (int d = 0; d < 3; ++d) {
+    if (!resolves(d)) continue; // one point, no walls along it
     const std::int64_t n = m_interior[d];
     interior *= n;
     first_shell *= n + 2;
@@ -123,7 +136,7 @@ LatticeCounts TankLattice::count() const {
 
 void TankLattice::forEachParticle(const Visitor &visit) const {
   std::array<int, 3> total{};
-  for (int d = 0; d < 3; ++d) total[d] = m_interior[d] + 2 * m_layers;
+  for (int d = 0; d < 3; ++d) total[d] = pointsAlong(d);
   const double eps = 1e-9 * m_spacing;
   for (int k = 0; k < total[2]; ++k)
     for (int j = 0; j < total[1]; ++j)
@@ -144,7 +157,7 @@ void TankLattice::forEachParticle(const Visitor &visit) const {
           bool inside = true;
           const double h = 0.5 * m_spacing;
           for (int d = 0; d < 3; ++d)
-            inside = inside && p[d] - h >= m_fluid_lo[d] - eps && p[d] + h <= m_fluid_hi[d] + eps;
+            inside = inside && (!resolves(d) || (p[d] - h >= m_fluid_lo[d] - eps && p[d] + h <= m_fluid_hi[d] + eps));
           if (inside) visit(p, ParticleKind::Fluid, id);
         }
       }

@@ -16,6 +16,9 @@
 //
 // Global ids number the full lattice (walls included) in x-fastest order, so they do not
 // depend on how many ranks create the particles.
+//
+// A 2D run (tank.dimensions 2) lays out the x-z plane: one point along y, at the mid-breadth,
+// and no wall layers along y (core/dimensions.hpp); the bounds along y are that one plane.
 #include "config/case_config.hpp"
 #include "particles/particle_set.hpp"
 
@@ -68,11 +71,14 @@ public:
   std::vector<std::string> fitNotes(double tolerance = 0.1) const;
 
 private:
+  bool resolves(int axis) const;                ///< false for y in a 2D run
+  int pointsAlong(int axis) const;              ///< lattice points along axis, walls included
   double coordinate(int axis, int index) const; ///< index from 0 over the whole axis
   int layerOf(int axis, int index) const;       ///< -1 for interior points
 
   double m_spacing;
   int m_layers;
+  int m_dimensions; ///< 3, or 2: the x-z plane
   Vec3 m_side;
   std::array<int, 3> m_interior{};
   Vec3 m_offset; ///< shift of the interior points: half the side misfit along x and y, 0 along z

@@ -9,10 +9,10 @@ namespace {
 
 Vec3 mirroredAsymmetry(const MpsOperators &operators, const std::vector<Vec3> &x, const std::vector<ParticleKind> &kind,
                        const NeighborRows &narrow, std::size_t i, const Vec3 &tank_size) {
-  const MirrorPlanes mirror(x[i], tank_size, operators.gradientWeight().re);
+  const MirrorPlanes mirror(x[i], tank_size, operators.gradientWeight().re, operators.dimensions());
   Vec3 f;
   mirror.forEachFluidImage(x, kind, narrow, i, [&](const Vec3 &xj) { f += operators.asymmetryTerm(x[i], xj); });
-  return (MpsOperators::kDimension / operators.reference().n0_gradient) * f;
+  return (operators.dimensions() / operators.reference().n0_gradient) * f;
 }
 
 } // namespace
@@ -45,7 +45,7 @@ SurfaceState classifyWall(const MpsOperators &operators, const std::vector<Vec3>
                           const Vec3 &tank_size) {
   SurfaceState state;
   state.number_density = operators.numberDensity(x, narrow, i); // eq. (4), for the PPE source
-  const MirrorPlanes mirror(x[i], tank_size, 0.0);
+  const MirrorPlanes mirror(x[i], tank_size, 0.0, operators.dimensions());
   const Vec3 image = mirror.image(x[i], (1 << mirror.count) - 1);
   const double spacing = operators.spacing();
   double nearest = spacing * spacing;

@@ -2,6 +2,7 @@
 // MirrorPlanes: the tank walls a point lies beyond or near, and its mirror images in them. The
 // free-surface test (eq. 10's F) and particle shifting sum over fluid neighbours and their
 // images, which stand in for the wall below the water line without the dry wall above it.
+#include "core/dimensions.hpp"
 #include "core/vec3.hpp"
 
 namespace mps {
@@ -11,9 +12,11 @@ struct MirrorPlanes {
   double plane[3] = {0, 0, 0};
   int count = 0;
 
-  /// The walls (planes 0 and tank_size along each axis) closer to p than `reach`, or behind it.
-  MirrorPlanes(const Vec3 &p, const Vec3 &tank_size, double reach) {
+  /// The walls (planes 0 and tank_size along each resolved axis, core/dimensions.hpp) closer to
+  /// p than `reach`, or behind it.
+  MirrorPlanes(const Vec3 &p, const Vec3 &tank_size, double reach, int dimensions) {
     for (int d = 0; d < 3; ++d) {
+      if (!resolvesAxis(dimensions, d)) continue;
       if (p[d] < reach) axis[count] = d, plane[count++] = 0.0;
       else if (p[d] > tank_size[d] - reach) axis[count] = d, plane[count++] = tank_size[d];
     }

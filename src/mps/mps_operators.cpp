@@ -29,24 +29,26 @@ bool invert(const Mat3 &m, Mat3 &inverse) {
 /// The repulsive weight of radius re_repulsion (re_gradient where 0 or larger), times strength;
 /// the Wendland shape's scale makes its lattice sum n0, that of eq. (3)'s W at re_gradient.
 RepulsionWeight makeRepulsionWeight(double spacing, double re_gradient, double n0, double re_repulsion,
-                                    RepulsionShape shape, double strength) {
+                                    RepulsionShape shape, double strength, int dimensions) {
   const double re = re_repulsion > 0 && re_repulsion < re_gradient ? re_repulsion : re_gradient;
   if (shape == RepulsionShape::Kernel) return RepulsionWeight{shape, re, strength};
-  const double shape_sum = latticeSum(spacing, re, RepulsionWeight{shape, re, 1.0});
+  const double shape_sum = latticeSum(spacing, re, RepulsionWeight{shape, re, 1.0}, dimensions);
   return RepulsionWeight{shape, re, shape_sum > 0 ? strength * n0 / shape_sum : strength};
 }
 
 } // namespace
 
 MpsOperators::MpsOperators(double spacing, double re_gradient, double re_laplacian, GradientForm gradient_form,
-                           double re_repulsion, RepulsionShape repulsion_shape, double repulsion_strength)
-    : m_spacing(spacing), m_gradient_form(gradient_form), m_wg{re_gradient}, m_wl{re_laplacian},
-      m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian)),
+                           double re_repulsion, RepulsionShape repulsion_shape, double repulsion_strength,
+                           int dimensions)
+    : m_spacing(spacing), m_dimensions(dimensions), m_gradient_form(gradient_form), m_wg{re_gradient},
+      m_wl{re_laplacian}, m_reference(ReferenceDensity::fromLattice(spacing, re_gradient, re_laplacian, dimensions)),
       m_wr(makeRepulsionWeight(spacing, re_gradient, m_reference.n0_gradient, re_repulsion, repulsion_shape,
-                               repulsion_strength)),
-      m_laplacian_scale(2.0 * kDimension / (m_reference.n0_laplacian * m_reference.lambda)),
-      m_density_rate_scale(latticeSum(spacing, re_gradient, [this](double r) { return -m_wg.derivative(r) * r; }) /
-                           (kDimension * m_reference.n0_gradient)) {}
+                               repulsion_strength, dimensions)),
+      m_laplacian_scale(2.0 * dimensions / (m_reference.n0_laplacian * m_reference.lambda)), // eq. (6)
+      m_density_rate_scale(
+          latticeSum(spacing, re_gradient, [this](double r) { return -m_wg.derivative(r) * r; }, dimensions) /
+          (dimensions * m_reference.n0_gradient)) {}
 
 double MpsOperators::numberDensity(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
   double n = 0.0;
@@ -57,7 +59,7 @@ double MpsOperators::numberDensity(const std::vector<Vec3> &x, const NeighborRow
 Vec3 MpsOperators::asymmetry(const std::vector<Vec3> &x, const NeighborRows &narrow, std::size_t i) const {
   Vec3 f;
   for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) f += asymmetryTerm(x[i], x[narrow.index[k]]);
-  return (kDimension / m_reference.n0_gradient) * f;
+  return (m_dimensions / m_reference.n0_gradient) * f;
 }
 
 double MpsOperators::divergence(const std::vector<Vec3> &x, const std::vector<Vec3> &u, const NeighborRows &narrow,
@@ -69,7 +71,7 @@ double MpsOperators::divergence(const std::vector<Vec3> &x, const std::vector<Ve
     const double r2 = norm2(rij);
     if (r2 > 0) div += dot(u[j] - u[i], rij) / r2 * m_wg(std::sqrt(r2));
   }
-  return kDimension / m_reference.n0_gradient * div;
+  return m_dimensions / m_reference.n0_gradient * div;
 }
 
 double MpsOperators::densityRateDivergence(const std::vector<Vec3> &x, const std::vector<Vec3> &u,
@@ -163,9 +165,12 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
     }
+    // In the x-z plane no neighbour lies off it: the moment's y row and column are 0. A y entry
+    // of the x-z block's scale leaves that block's inverse as it is and the y component 0.
+    if (m_dimensions == 2) moment(1, 1) = 0.5 * (moment(0, 0) + moment(2, 2));
     Mat3 corrective;
     if (invert(moment, corrective)) return corrective * sum;
-    return (kDimension / m_reference.n0_gradient) * sum; // too few neighbours: eq. (5)'s D/n0 instead
+    return (m_dimensions / m_reference.n0_gradient) * sum; // too few neighbours: eq. (5)'s D/n0 instead
   }
   double base = p[i]; // eq. (5): P_i + P_j; Koshizuka's form: P_j - min_j P_j
   if (m_gradient_form == GradientForm::Minimum)
@@ -183,7 +188,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
     if (r2 <= 0) continue;
     grad += ((pressureOf(j, rij) + sign * base) / r2 * m_wg(std::sqrt(r2))) * rij;
   }
-  return (kDimension / m_reference.n0_gradient) * grad;
+  return (m_dimensions / m_reference.n0_gradient) * grad;
 }
 
 } // namespace mps

@@ -1,5 +1,6 @@
 #pragma once
-// MpsOperators: the particle interaction models of Yang, Tang & Wan, section 2, in 3D (D = 3).
+// MpsOperators: the particle interaction models of Yang, Tang & Wan, section 2, in 3D (D = 3)
+// or in the x-z plane (D = 2, core/dimensions.hpp).
 // Each method evaluates one operator for one owned particle i over one neighbour row, reading
 // positions and fields of owned and ghost particles alike; the drivers that loop over all
 // particles live with the caller (TimeStepper) or in free functions below. No MPI, no PETSc.
@@ -26,16 +27,20 @@ struct CollisionModel {
 
 class MpsOperators {
 public:
-  static constexpr double kDimension = 3.0;
-
   /// \param re_gradient, re_laplacian support radii in metres
   /// \param re_repulsion radius (m) of CorrectedMinimum's repulsive part; 0 or re_gradient: the
   ///        whole row (Khayyer & Gotoh's form)
   /// \param repulsion_shape, repulsion_strength that part's pair weight and a factor on it
   ///        (RepulsionShape in core/model_choices.hpp)
+  /// \param dimensions D of eqs. (4)-(8): 3, or 2 for the x-z plane (n0, lambda, |F|0 of its
+  ///        square lattice)
   MpsOperators(double spacing, double re_gradient, double re_laplacian,
                GradientForm gradient_form = GradientForm::Conservative, double re_repulsion = 0.0,
-               RepulsionShape repulsion_shape = RepulsionShape::Kernel, double repulsion_strength = 1.0);
+               RepulsionShape repulsion_shape = RepulsionShape::Kernel, double repulsion_strength = 1.0,
+               int dimensions = 3);
+
+  /// D of eqs. (4)-(8): the resolved axes (core/dimensions.hpp).
+  int dimensions() const { return m_dimensions; }
 
   const ReferenceDensity &reference() const { return m_reference; }
   double spacing() const { return m_spacing; }
@@ -115,6 +120,7 @@ public:
 
 private:
   double m_spacing;
+  int m_dimensions;
   GradientForm m_gradient_form;
   KernelWeight m_wg, m_wl;
   ReferenceDensity m_reference;

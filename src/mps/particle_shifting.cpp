@@ -11,14 +11,14 @@ Vec3 concentrationGradient(const MpsOperators &operators, const std::vector<Vec3
                            const std::vector<ParticleKind> &kind, const NeighborRows &narrow, std::size_t i,
                            const Vec3 &tank_size) {
   const KernelWeight &w = operators.gradientWeight();
-  const MirrorPlanes mirror(x[i], tank_size, w.re);
+  const MirrorPlanes mirror(x[i], tank_size, w.re, operators.dimensions());
   Vec3 sum;
   mirror.forEachFluidImage(x, kind, narrow, i, [&](const Vec3 &xj) {
     const Vec3 rij = xj - x[i];
     const double r2 = norm2(rij);
     if (r2 > 0 && r2 < w.re * w.re) sum += (w(std::sqrt(r2)) / r2) * rij;
   });
-  return (MpsOperators::kDimension / operators.reference().n0_gradient) * sum;
+  return (operators.dimensions() / operators.reference().n0_gradient) * sum;
 }
 
 bool nearFreeSurface(const std::vector<ParticleKind> &kind, const std::vector<std::uint8_t> &surface,
@@ -52,7 +52,7 @@ Vec3 shiftedVelocityChange(const MpsOperators &operators, const std::vector<Vec3
     const double r2 = norm2(rij);
     if (r2 > 0) change += (dot(rij, shift) * w(std::sqrt(r2)) / r2) * (u[j] - u[i]);
   }
-  return (MpsOperators::kDimension / operators.reference().n0_gradient) * change;
+  return (operators.dimensions() / operators.reference().n0_gradient) * change;
 }
 
 } // namespace mps

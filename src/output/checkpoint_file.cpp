@@ -117,6 +117,7 @@ void writeContents(Hdf5File &file, const ParticleRows &rows, const CheckpointSta
   integer("partitions", state.partitions);
   integer("last_partition_step", state.last_partition_step);
   real("spacing", state.spacing);
+  integer("dimensions", state.dimensions);
   real("dt", state.dt);
   real("step_dt", state.step_dt);
   real("dt_origin_time", state.dt_origin_time);
@@ -160,6 +161,7 @@ CheckpointState readState(const Hdf5File &file) {
   state.partitions = static_cast<int>(integer("partitions"));
   state.last_partition_step = static_cast<long>(integer("last_partition_step"));
   state.spacing = real("spacing");
+  if (file.exists("/run/dimensions")) state.dimensions = static_cast<int>(integer("dimensions"));
   state.dt = real("dt");
   state.step_dt = real("step_dt");
   state.dt_origin_time = real("dt_origin_time");

@@ -51,6 +51,7 @@ struct CheckpointState {
   std::vector<int> cell_owner;  ///< empty when the rank count differs from the writer's
   std::vector<NamedValue> totals; ///< the run loop's running totals, opaque here
   double spacing = 0.0, dt = 0.0; ///< of the case that wrote it: a restart must use the same
+  int dimensions = 3;             ///< tank.dimensions of the case that wrote it (3 in files without it)
   double step_dt = 0.0;           ///< the time step the next step takes (Courant limit)
   double dt_origin_time = 0.0;    ///< where step_dt took its value (time = origin + steps dt)
   long dt_origin_step = 0;

@@ -42,8 +42,33 @@ const char *kIndexHeader = "time,step,step_file,walls_file,fluid_count,wall_coun
 
 } // namespace
 
-XdmfWriter::XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size)
-    : m_dir(output_dir), m_fields(fields), m_tank_size(tank_size) {}
+XdmfWriter::XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size,
+                       int dimensions)
+    : m_dir(output_dir), m_fields(fields), m_tank_size(tank_size), m_dimensions(dimensions) {}
+
+std::string XdmfWriter::tankGrid() const {
+  const Vec3 &L = m_tank_size;
+  std::ostringstream s;
+  s.precision(12);
+  s << "<Grid Name=\"tank\" GridType=\"Uniform\">\n";
+  if (m_dimensions == 2) {
+    const double y = 0.5 * L.y; // the plane the particles stand in
+    s << "<Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"1\">"
+      << "<DataItem Dimensions=\"1 4\" NumberType=\"Int\" Format=\"XML\">0 1 2 3</DataItem></Topology>\n"
+      << "<Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"4 3\" NumberType=\"Float\" Precision=\"8\" "
+         "Format=\"XML\">0 "
+      << y << " 0 " << L.x << " " << y << " 0 " << L.x << " " << y << " " << L.z << " 0 " << y << " " << L.z
+      << "</DataItem></Geometry>\n</Grid>\n";
+    return s.str();
+  }
+  s << "<Topology TopologyType=\"Hexahedron\" NumberOfElements=\"1\">"
+    << "<DataItem Dimensions=\"1 8\" NumberType=\"Int\" Format=\"XML\">0 1 2 3 4 5 6 7</DataItem></Topology>\n"
+    << "<Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"8 3\" NumberType=\"Float\" Precision=\"8\" "
+       "Format=\"XML\">0 0 0 "
+    << L.x << " 0 0 " << L.x << " " << L.y << " 0 0 " << L.y << " 0 0 0 " << L.z << " " << L.x << " 0 " << L.z << " "
+    << L.x << " " << L.y << " " << L.z << " 0 " << L.y << " " << L.z << "</DataItem></Geometry>\n</Grid>\n";
+  return s.str();
+}
 
 std::string XdmfWriter::grids(const Entry &e) const {
   const FieldOutputRecord &r = e.record;
@@ -71,14 +96,7 @@ std::string XdmfWriter::grids(const Entry &e) const {
   if (m_fields.kind) s << attribute("kind", false, dataItem(r.step_file, "/wall/kind", m, 1, "UChar", 1));
   if (m_fields.id) s << attribute("id", false, dataItem(r.walls_file, "/wall/id", m, 1, "Int", 8));
   s << "</Grid>\n";
-  const Vec3 &L = m_tank_size;
-  s << "<Grid Name=\"tank\" GridType=\"Uniform\">\n"
-    << "<Topology TopologyType=\"Hexahedron\" NumberOfElements=\"1\">"
-    << "<DataItem Dimensions=\"1 8\" NumberType=\"Int\" Format=\"XML\">0 1 2 3 4 5 6 7</DataItem></Topology>\n"
-    << "<Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"8 3\" NumberType=\"Float\" Precision=\"8\" "
-       "Format=\"XML\">0 0 0 "
-    << L.x << " 0 0 " << L.x << " " << L.y << " 0 0 " << L.y << " 0 0 0 " << L.z << " " << L.x << " 0 " << L.z << " "
-    << L.x << " " << L.y << " " << L.z << " 0 " << L.y << " " << L.z << "</DataItem></Geometry>\n</Grid>\n";
+  s << tankGrid();
   s << "</Grid>\n";
   return s.str();
 }

@@ -2,7 +2,8 @@
 // XdmfWriter: OUTPUT_DIR/fields.xmf, the XDMF 3 descriptor that ParaView and VisIt open as one
 // time series. A temporal collection holds one spatial collection per output time with three
 // grids: "fluid" and "wall" (Polyvertex with an explicit connectivity, datasets by HDF5 paths
-// relative to the .xmf) and "tank" (the tank box as one hexahedron). The tank pose of each
+// relative to the .xmf) and "tank" (the tank box as one hexahedron; in a 2D run the tank's
+// rectangle in the particles' x-z plane, y = width / 2, as one quadrilateral). The tank pose of each
 // output is in the step file (/tank/...) and in an Information element of its grid.
 //
 // Rank 0 only (a failure throws on rank 0 only: the caller makes it collective). After every output the whole descriptor is written to a temporary file and
@@ -18,7 +19,8 @@ namespace mps {
 
 class XdmfWriter {
 public:
-  XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size);
+  /// \param dimensions 3, or 2: the tank drawn as the rectangle of the x-z plane
+  XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size, int dimensions = 3);
 
   /// Adds an output and rewrites fields.xmf; appends it to fields_index.csv.
   void add(const FieldOutputRecord &record, const TankPose &pose);
@@ -35,10 +37,12 @@ private:
   void writeDescriptor() const;
   void writeIndex() const;
   std::string grids(const Entry &entry) const;
+  std::string tankGrid() const;
 
   std::string m_dir;
   FieldSelection m_fields;
   Vec3 m_tank_size;
+  int m_dimensions;
   std::vector<Entry> m_records;
 };
 

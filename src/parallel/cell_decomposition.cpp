@@ -11,7 +11,8 @@ CellDecomposition::CellDecomposition(const Vec3 &lo, const Vec3 &hi, double min_
   std::size_t cells = 1;
   for (int d = 0; d < 3; ++d) {
     m_dims[d] = std::max(1, static_cast<int>(std::floor((hi[d] - lo[d]) / min_width)));
-    m_width[d] = (hi[d] - lo[d]) / m_dims[d];
+    // a box flat along an axis (a 2D run's y) is one cell of the smallest width along it
+    m_width[d] = hi[d] > lo[d] ? (hi[d] - lo[d]) / m_dims[d] : min_width;
     cells *= static_cast<std::size_t>(m_dims[d]);
   }
   m_owner.assign(cells, 0);

@@ -59,7 +59,7 @@ PetscErrorCode unreadOptions(std::vector<std::string> &unread) {
 PressureSolver::PressureSolver(const Communicator &comm, const MpsOperators &operators)
     : m_comm(comm), m_operators(operators),
       m_narrow_laplacian(operators.spacing(), operators.gradientWeight().re, operators.gradientWeight().re),
-      m_identity_scale(2.0 * MpsOperators::kDimension / operators.reference().lambda) {
+      m_identity_scale(2.0 * operators.dimensions() / operators.reference().lambda) {
   throwOnPetscError(createSolver(), "PressureSolver: creating the KSP");
 }
 

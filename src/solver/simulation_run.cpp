@@ -319,6 +319,7 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
       << "  \"wall_particles\": " << totals.wall + totals.dummy << ",\n"
       << "  \"wall_pressure_particles\": " << totals.wall << ",\n"
       << "  \"dummy_particles\": " << totals.dummy << ",\n"
+      << "  \"dimensions\": " << config.dimensions << ",\n"
       << "  \"spacing\": " << config.spacing << ",\n"
       << "  \"dt\": " << config.dt << ",\n"
       << "  \"dt_min\": " << (stats.steps > 0 ? stats.min_dt : config.dt) << ",\n"
@@ -389,7 +390,7 @@ public:
     if (config.output_every > 0) {
       m_writer = std::make_unique<FieldWriter>(config.output_dir, m_fields, m_stepper.operators().reference().n0_gradient,
                                                comm);
-      if (comm.isRoot()) m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size);
+      if (comm.isRoot()) m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size, config.dimensions);
     }
     if (!config.restart.empty()) restore();
     m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, config.gauges, comm,
@@ -439,6 +440,10 @@ void SimulationRun::restore() {
   if (state.spacing != m_config.spacing)
     throw ConfigError("-restart: " + path + " was written with l0 = " + std::to_string(state.spacing) +
                       " m; this run has l0 = " + std::to_string(m_config.spacing) + " m (it must stay the same)");
+  if (state.dimensions != m_config.dimensions)
+    throw ConfigError("-restart: " + path + " was written by a run with tank.dimensions " +
+                      std::to_string(state.dimensions) + "; this run has " + std::to_string(m_config.dimensions) +
+                      " (it must stay the same)");
   if (state.time > m_config.time_end * (1 + 1e-12))
     throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
                       " s, beyond time.end; give a later -time_end");

@@ -1,5 +1,6 @@
 #include "solver/time_stepper.hpp"
 
+#include "core/dimensions.hpp"
 #include "core/error.hpp"
 
 #include <algorithm>
@@ -23,7 +24,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
     : m_config(config), m_comm(comm), m_lattice(config), m_motion(config.motion, config.gravity),
       m_operators(config.spacing, config.mps.re_gradient * config.spacing, config.mps.re_laplacian * config.spacing,
                   config.mps.gradient_form, config.mps.repulsion_radius * config.spacing,
-                  config.mps.repulsion_shape, config.mps.repulsion_strength),
+                  config.mps.repulsion_shape, config.mps.repulsion_strength, config.dimensions),
       m_surface{config.mps.surface_low, config.mps.surface_high, config.mps.surface_asymmetry},
       m_collision{config.mps.collision_distance * config.spacing, config.mps.collision_restitution},
       m_shifting{config.mps.shifting, kMaxShift * config.spacing},
@@ -258,6 +259,7 @@ CheckpointState TimeStepper::checkpointState() const {
   state.last_partition_step = m_balancer.lastPartitionStep();
   state.cell_owner = m_decomposition.owners();
   state.spacing = m_config.spacing;
+  state.dimensions = m_config.dimensions;
   state.dt = m_config.dt;
   state.step_dt = m_dt;
   state.dt_origin_time = m_dt_origin_time;
@@ -604,6 +606,7 @@ double TimeStepper::enforceWalls() {
     const Vec3 x_before = x[i], u_before = u[i];
     bool clamped = false;
     for (int d = 0; d < 3; ++d) {
+      if (!resolvesAxis(m_config.dimensions, d)) continue; // a 2D run's y: no walls
       if (x[i][d] < 0.0) {
         x[i][d] = 0.0;
         u[i][d] = std::max(0.0, u[i][d]);
@@ -623,7 +626,8 @@ double TimeStepper::enforceWalls() {
   return clamps;
 }
 
-double TimeStepper::particleMass() const { return m_config.density * std::pow(m_config.spacing, 3); }
+/// kg; per metre of breadth in 2D (rho l0^2), so the energies are too.
+double TimeStepper::particleMass() const { return m_config.density * std::pow(m_config.spacing, m_config.dimensions); }
 
 void TimeStepper::keepUnclampedCorrection() {
   // eq. (5) and eq. (2) with the pressure before the clamp: the clamp's share of the budget

@@ -140,7 +140,7 @@ private:
   double enforceWalls();
   /// output.energy_budget: the correction's velocity change had the pressure not been clamped.
   void keepUnclampedCorrection();
-  double particleMass() const; ///< rho l0^3
+  double particleMass() const; ///< rho l0^3; rho l0^2 (per metre of breadth) in 2D
   EnergyBudget reduceEnergy() const; ///< the step's terms and the energy at its end, over all ranks
   StepFigures reduceFigures(double wall_clamps) const;
   void rememberStepStart();
