@@ -4,6 +4,10 @@
   check_run.py hydrostatic --exe build/mpslosh --case cases/hydrostatic_coarse.yaml --out DIR
       runs the case and checks the mean probe pressure over the last half of the run against
       rho g (d - z) within --tolerance (default 3 %), and particles_lost == 0.
+  check_run.py ranks --exe build/mpslosh --case cases/dam_break_coarse.yaml --out DIR --run-options "..."
+      runs the case on 1, 2 and 3 ranks (oversubscribed) with the same options and checks every
+      probe sample of 2 and 3 ranks within --pa-tolerance (default 1 Pa) of the 1-rank run's,
+      and the same particle counts.
   check_run.py reference --exe build/mpslosh --case cases/sway_kanglee_coarse.yaml --out DIR
           --reference tests/data/X_probes.csv --run-options "-time_end 0.3"
       runs the case and compares every probe sample with the stored
@@ -65,12 +69,14 @@ def read_probe(path, name):
 
 def check_hydrostatic(args):
     os.makedirs(args.out, exist_ok=True)
-    result = run(args, [args.case, "-output_dir", args.out], timeout=1200)
+    result = run(args, [args.case, "-output_dir", args.out] + args.extra, timeout=1200)
     sys.stdout.write(result.stdout[-2000:])
     checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
     if result.returncode == 0:
         summary = read_summary(args.out)
         times, p = read_probe(os.path.join(args.out, "probes.csv"), "P")
+        first = p[0] / (args.density * args.gravity * (args.depth - args.z)) - 1.0
+        print(f"hydrostatic: first step P = {p[0]:.1f} Pa ({100 * first:+.2f} %)")
         t_end = times[-1]
         window = [v for t, v in zip(times, p) if t >= 0.5 * t_end]
         mean, rms = statistics.fmean(window), statistics.pstdev(window)
@@ -316,6 +322,10 @@ def check_errors(args):
         ("list of the wrong length", short + ["-probes_P", "0,0.175"], "expected a list of 3 numbers, got 2"),
         ("probe outside the tank", short + ["-probes_P", "0,0.175,0.9"], "lies outside the tank"),
         ("probe on no wall", short + ["-probes_P", "0.3,0.175,0.0575"], "from the nearest tank wall"),
+        ("sway in a 2D run", short + ["-tank_dimensions", "2", "-motion_omega", "4", "-motion_sway_amplitude", "0.01"],
+         "motion.sway.amplitude is set, but tank.dimensions 2 runs the x-z plane"),
+        ("probe on a y wall in a 2D run", short + ["-tank_dimensions", "2", "-probes_P", "0.3,0,0.0575"],
+         "lies on the y wall at y = 0"),
         ("bad motion file", short + no_motion + [motion["bad_motion"]], "bad_motion.csv:3: 'abc' is not a number"),
         ("motion file with NaN", short + no_motion + [motion["nan_motion"]], "nan_motion.csv:3: 'nan' is not a number"),
         ("motion file with non-monotonic time", short + no_motion + [motion["unordered_motion"]],
@@ -375,6 +385,45 @@ def check_errors(args):
         checks += disk_full_checks(args, small)
     finally:
         subprocess.run(["umount", small], capture_output=True)
+    return checks
+
+
+def check_rank_invariance(args):
+    """The case on 1, 2 and 3 ranks (the extra options given to each): every probe sample within
+    --pa-tolerance of the 1-rank run's, the same sample count and particle counts, nothing lost."""
+    runs = {}
+    checks = []
+    for ranks in (1, 2, 3):
+        out = os.path.join(args.out, f"np{ranks}")
+        os.makedirs(out, exist_ok=True)
+        result = run(argparse.Namespace(**{**vars(args), "ranks": ranks}), [args.case, "-output_dir", out] + args.extra,
+                     timeout=1200)
+        checks.append((f"{ranks} rank(s): run exits 0", result.returncode == 0, result.stderr[-300:]))
+        if result.returncode == 0:
+            runs[ranks] = (probe_columns(out), read_summary(out))
+    if 1 not in runs:
+        return checks
+    reference, summary = runs[1]
+    for ranks in (2, 3):
+        if ranks not in runs:
+            continue
+        mine, mine_summary = runs[ranks]
+        same_rows = len(mine["time"]) == len(reference["time"])
+        checks.append((f"{ranks} ranks: same sample count", same_rows, f"{len(mine['time'])} vs {len(reference['time'])}"))
+        worst, where = 0.0, "none"
+        for name in reference:
+            if name == "time" or not same_rows:
+                continue
+            for t, a, b in zip(reference["time"], reference[name], mine[name]):
+                if abs(a - b) > worst:
+                    worst, where = abs(a - b), f"{name} at t = {t:.6f} s"
+        print(f"ranks: {ranks} ranks against 1: largest probe difference {worst:.4f} Pa ({where}); "
+              f"repartitions {mine_summary['repartitions']}")
+        checks.append((f"{ranks} ranks: probes within {args.pa_tolerance} Pa of 1 rank's", same_rows and worst <= args.pa_tolerance,
+                       f"{worst:.4f} Pa at {where}"))
+        for key in ("fluid_particles", "wall_particles", "particles_lost"):
+            checks.append((f"{ranks} ranks: {key} as on 1 rank", mine_summary[key] == summary[key],
+                           f"{mine_summary[key]} vs {summary[key]}"))
     return checks
 
 
@@ -485,7 +534,8 @@ def check_stress(args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "choices", "errors", "reference", "peak", "energy", "stress"])
+    parser.add_argument("mode", choices=["hydrostatic", "dtchange", "choices", "errors", "reference", "peak", "energy", "stress",
+                                         "ranks"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -495,6 +545,7 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--tolerance", type=float, default=0.03)
     parser.add_argument("--first-tolerance", type=float, default=0.04)
+    parser.add_argument("--pa-tolerance", type=float, default=1.0, help="ranks: largest probe difference (Pa)")
     parser.add_argument("--depth", type=float, default=0.25)
     parser.add_argument("--z", type=float, default=0.0575)
     parser.add_argument("--density", type=float, default=1000.0)
@@ -502,7 +553,7 @@ def main():
     args = parser.parse_args()
     args.extra = args.run_options.split()
     modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "choices": check_model_choices, "errors": check_errors, "reference": check_reference, "peak": check_peak,
-             "energy": check_energy, "stress": check_stress}
+             "energy": check_energy, "stress": check_stress, "ranks": check_rank_invariance}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

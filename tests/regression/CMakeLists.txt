@@ -112,6 +112,29 @@ add_test(NAME regression-np2-spheric10-impact
                  --reference ${PROJECT_SOURCE_DIR}/tests/data/roll_spheric10_coarse_impact.json)
 set_tests_properties(regression-np2-spheric10-impact PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 
+# 2D runs (tank.dimensions 2, the x-z plane): still water within 1 % of rho g (d - z) on 2 ranks
+# (measured -0.12 % over 0.3-0.6 s); the dam break on 1, 2 and 3 ranks (oversubscribed), which
+# repartitions 9 times to 0.5 s, every probe sample within 1 Pa of the 1-rank run's (measured 0.001 Pa,
+# the probe file's last digit, at ksp_rtol 1e-12); and a 2-rank restart through repartitions, bitwise.
+add_test(NAME regression-np2-plane-hydrostatic
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} hydrostatic --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${RUN_DIR}/plane_hydrostatic
+                 --tolerance 0.01 "--run-options=-tank_dimensions 2")
+set_tests_properties(regression-np2-plane-hydrostatic PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+add_test(NAME regression-plane-rank-invariance
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} ranks --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml --out ${RUN_DIR}/plane_ranks --pa-tolerance 1
+                 "--run-options=-tank_dimensions 2 -time_end 0.5 -probes_left 0,0.175,0.0375 -ppe_ksp_rtol 1e-12")
+set_tests_properties(regression-plane-rank-invariance PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+add_test(NAME regression-np2-plane-restart
+         COMMAND ${MPS_OUTPUT_CHECK} restart --exe $<TARGET_FILE:mpslosh>
+                 --mpirun ${MPIEXEC_EXECUTABLE} --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml
+                 --out ${RUN_DIR}/plane_restart --expect-repartition
+                 "--run-options=-tank_dimensions 2 -parallel_rebalance_interval 5 -parallel_rebalance_threshold 1.0001")
+set_tests_properties(regression-np2-plane-restart PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+
 # scripts/estimate.py counts particles as src/motion/tank_lattice.cpp lays them out: checked
 # against the executable's own counts (one step on 1 rank of five lattices).
 add_test(NAME regression-estimate-counts

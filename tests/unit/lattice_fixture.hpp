@@ -43,6 +43,18 @@ inline std::vector<Vec3> latticeBlock(double spacing, int half, std::size_t &cen
   return x;
 }
 
+/// Square lattice of (2 half + 1)^2 points of spacing l0 in the x-z plane (y = 0) centred on
+/// the origin, as a 2D run lays out the fluid; index of the centre.
+inline std::vector<Vec3> planeLatticeBlock(double spacing, int half, std::size_t &centre) {
+  std::vector<Vec3> x;
+  for (int k = -half; k <= half; ++k)
+    for (int i = -half; i <= half; ++i) {
+      if (i == 0 && k == 0) centre = x.size();
+      x.push_back({i * spacing, 0.0, k * spacing});
+    }
+  return x;
+}
+
 inline NeighborList neighborsOf(const std::vector<Vec3> &x, double wide, double narrow) {
   NeighborList list;
   buildNeighborList(x, x.size(), wide, narrow, nullptr, list);

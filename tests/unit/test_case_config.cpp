@@ -180,6 +180,41 @@ TEST_CASE("wave gauges are read with their position and checked against the tank
 }
 
 
+TEST_CASE("tank.dimensions 2: the x-z plane, its motions, probes and gauges", "[config][plane]") {
+  const std::string plane = kValid + "-tank_dimensions 2 ";
+  const CaseConfig three = readFrom(kValid);
+  CHECK(three.dimensions == 3);
+  const CaseConfig c = readFrom(plane + "-motion_omega 4 -motion_surge_amplitude 0.01 -motion_heave_amplitude 0.01 "
+                                        "-motion_pitch_amplitude 2 -probes_P 0,0.3,0.0575 -gauges_G 0.05,0.01");
+  CHECK(c.dimensions == 2);
+  REQUIRE(c.probes.size() == 1);
+  CHECK(c.probes[0].position.y == 0.175); // on the plane, whatever y the case gave
+  CHECK(c.probes[0].position.z == 0.0575);
+  REQUIRE(c.gauges.size() == 1);
+  CHECK(c.gauges[0].y == 0.175);
+  CHECK_THAT(toYaml(c), Catch::Contains("dimensions: 2"));
+  for (const char *dof : {"sway", "roll", "yaw"})
+    CHECK_THAT(errorOf(plane + "-motion_omega 4 -motion_" + dof + "_amplitude 1"),
+               Catch::Contains(std::string("motion.") + dof + ".amplitude is set, but tank.dimensions 2 runs the x-z plane"));
+  CHECK_THAT(errorOf(plane + "-probes_side 0.4,0.35,0.1"), Catch::Contains("probe 'side' lies on the y wall at y = 0.35"));
+  CHECK_THAT(errorOf(plane + "-probes_side 0.4,0,0.1"), Catch::Contains("probe 'side' lies on the y wall at y = 0"));
+  CHECK(readFrom(plane + "-probes_corner 0,0,0.1").probes.size() == 1); // on the x wall too: kept
+  CHECK_THAT(errorOf(kValid + "-tank_dimensions 1"), Catch::Contains("tank.dimensions"));
+  // a width too narrow for 4 particles is no error in 2D: the width is not resolved
+  CHECK(readFrom(plane + "-tank_width 0.05").dimensions == 2);
+  CHECK_THAT(errorOf(kValid + "-tank_width 0.05"), Catch::Contains("too coarse"));
+  // a motion file's sway column is refused too
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "mpslosh_test_plane";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "sway.csv") << "time,surge,sway\n0,0,0\n0.5,0.01,0.01\n1.0,0.02,0.02\n2.0,0.01,0.01\n";
+  try {
+    readFrom(plane + "-motion_file sway.csv", (dir / "case.yaml").string());
+    FAIL("a sway column in 2D was accepted");
+  } catch (const ConfigError &e) {
+    CHECK_THAT(e.what(), Catch::Contains("has a sway column, but tank.dimensions 2"));
+  }
+}
+
 TEST_CASE("the key table: every default lies in its range, is one of its choices and reads back", "[config]") {
   for (const CaseKey &key : caseKeys()) {
     INFO(key.name);

@@ -41,6 +41,25 @@ TEST_CASE("pure surge: inertial force is minus the tank acceleration", "[motion]
   CHECK(f.z == Approx(-9.81));
 }
 
+TEST_CASE("surge, heave and pitch keep a 2D run in its x-z plane: the body force has no y part", "[motion][plane]") {
+  // a 2D run's particles stand at y = width / 2 with zero y-velocity; any y force, however
+  // small, would move them off the plane (the operators see no y neighbours)
+  MotionConfig m;
+  m.dof[0] = {0.032, 4.8, 0.3};
+  m.dof[2] = {0.005, 4.8, 1.1};
+  m.dof[4] = {4 * M_PI / 180, 3.27, 0.7};
+  m.center = {0.45, 0.031, 0.2};
+  const TankMotion motion(m, 9.81);
+  for (double t : {0.0, 0.37, 1.9, 7.3}) {
+    const TankKinematics k = motion.at(t);
+    for (const Vec3 &r : {Vec3{0.0, 0.031, 0.0}, Vec3{0.9, 0.031, 0.5}, Vec3{0.123, 0.031, 0.0456}}) {
+      const Vec3 f = motion.bodyForce(k, r, {0.7, 0.0, -1.3});
+      CHECK(f.y == 0.0);
+      CHECK(std::abs(f.z) > 1.0);
+    }
+  }
+}
+
 TEST_CASE("angular velocity and acceleration match finite differences of the rotation", "[motion]") {
   const TankMotion motion(sixDof(), 9.81);
   const double t = 0.83, h = 1e-5;
