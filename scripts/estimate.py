@@ -57,10 +57,16 @@ def wall_layers(re_gradient, re_laplacian):
 # two walls, TankLattice::coordinate); along z the fluid stands on the floor.
 CENTRED_AXES = (0, 1)
 
+
+def resolved_axes(o):
+    """Axes the lattice lays out with walls (src/core/dimensions.hpp): x, y and z; in a 2D run
+    (tank.dimensions 2) x and z, with one point and no wall layer along y."""
+    return (0, 2) if int(float(o["tank_dimensions"])) == 2 else (0, 1, 2)
+
 # Copies of the key table's defaults (src/config/case_key.cpp) that the estimate needs; ctest
 # estimate-defaults checks them against `mpslosh -print_case_keys json`.
 DEFAULTS = {
-    "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
+    "tank_dimensions": 3, "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
     "mps_re_gradient": 2.1, "mps_re_laplacian": 2.1,
     "output_every": 0.0, "output_checkpoint_every": 0.0, "output_checkpoint_keep": 2, "output_probe_every": 0.0,
 }
@@ -142,10 +148,15 @@ def count_particles(o):
     l0 = float(o["particles_spacing"])
     side, lo, hi = fluid_box(o)
     layers = wall_layers(float(o["mps_re_gradient"]), float(o["mps_re_laplacian"]))
-    interior = [max(1, math.floor(s / l0 + 1e-6)) for s in side]
+    axes = resolved_axes(o)
+    interior = [max(1, math.floor(s / l0 + 1e-6)) if d in axes else 1 for d, s in enumerate(side)]
+    shell = [1 if d in axes else 0 for d in range(3)]  # wall layers a side, in units of layers
     eps, h = 1e-9 * l0, 0.5 * l0
     fluid_per_axis = []
     for d in range(3):
+        if d not in axes:
+            fluid_per_axis.append(1)
+            continue
         offset = 0.5 * (side[d] - interior[d] * l0) if d in CENTRED_AXES else 0.0
         n = 0
         for i in range(interior[d]):
@@ -154,10 +165,12 @@ def count_particles(o):
                 n += 1
         fluid_per_axis.append(n)
     prod = lambda v: v[0] * v[1] * v[2]  # noqa: E731
-    wall = prod([n + 2 for n in interior]) - prod(interior)
-    dummy = prod([n + 2 * layers for n in interior]) - prod([n + 2 for n in interior])
+    first = [n + 2 * shell[d] for d, n in enumerate(interior)]
+    box = [n + 2 * layers * shell[d] for d, n in enumerate(interior)]
+    wall = prod(first) - prod(interior)
+    dummy = prod(box) - prod(first)
     return {"fluid": prod(fluid_per_axis), "wall": wall, "dummy": dummy, "layers": layers,
-            "interior": interior, "box": [n + 2 * layers for n in interior]}
+            "interior": interior, "box": box}
 
 
 # ------------------------------------------------------------------ the model
@@ -185,7 +198,7 @@ def ghosts_per_rank(o, counts, ranks):
         if ranks % px:
             continue
         for py in range(1, ranks // px + 1):
-            if (ranks // px) % py:
+            if (ranks // px) % py or (py > 1 and box[1] == 1):  # a 2D run is not cut along y
                 continue
             pz = ranks // px // py
             p = (px, py, pz)

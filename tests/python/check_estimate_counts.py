@@ -6,7 +6,7 @@
 Runs each case below for one step on 1 rank and compares fluid, first-layer wall and dummy counts
 with `estimate.py CASE --counts-json`: equal, or the test fails naming the case. The cases cover a
 tank that fits the lattice, sides that do not (roll_delorme_coarse), a fluid box (SPHERIC), and a
-re_gradient that changes the number of wall layers. When src/motion/tank_lattice.cpp changes its
+re_gradient that changes the number of wall layers, and two 2D runs (tank.dimensions 2). When src/motion/tank_lattice.cpp changes its
 layout, this fails until estimate.py's wall_layers() / CENTRED_AXES follow. Last line: "N passed, M failed".
 """
 import argparse
@@ -23,6 +23,8 @@ CASES = [
     ("roll_delorme_coarse.yaml", []),
     ("roll_spheric10_coarse.yaml", []),
     ("hydrostatic_coarse.yaml", ["-particles_spacing", "0.03"]),
+    ("roll_spheric10_coarse.yaml", ["-tank_dimensions", "2"]),
+    ("roll_delorme_coarse.yaml", ["-tank_dimensions", "2", "-motion_roll_amplitude", "0"]),
 ]
 
 
