@@ -9,6 +9,8 @@ RUN_DIR holds probes.csv, summary.json and case_resolved.yaml. The case (summary
 a `_coarse` suffix) picks the reference:
   roll_spheric10        SPHERIC Test 10 Sensor 1 (measured), impact peaks 2.375/4.067/5.672/7.303 s
   surge_faltinsen2000   Faltinsen et al. (2000) Fig. 7 wave elevation 0.05 m from the wall (digitised)
+  shallow_bouscasse2013 Bouscasse et al. (2013) Fig. 19, Series 5: wave elevation 0.05 m from the left
+                        wall over t/T 8.55-11.0 (digitised; 2D shallow-water sloshing, bores)
   surge_linear_small    linear potential theory (Faltinsen & Timokha 2009): forced surge from rest
   free_decay            linear natural period 2 pi / omega_1, omega_1^2 = g k tanh(k d), k = pi / L
   anything else         no reference curve: peaks per excitation period only
@@ -21,10 +23,13 @@ Metrics (JSON), per signal: the peak of every excitation period [k T, (k+1) T) a
 without the first period, the start-up); with a reference: the reference peaks, the error of each
 peak, the lag of the best cross-correlation within half a period (positive: the run is late), and
 the RMS difference over the compared window (both series averaged into 5 ms bins first, so that
-the SPHERIC min/max envelope and the particle noise do not dominate). For Faltinsen's gauge also
-each measured crest (the largest value within half a period either side) against the run's
-largest value within a quarter period of it, and the same for linear potential theory started
-as the run is (from rest, the case's surge phase). For the linear case also the
+the SPHERIC min/max envelope and the particle noise do not dominate; for the sparse digitised
+gauges of Faltinsen and Bouscasse the run minus the reference at the reference's points). For
+Faltinsen's and Bouscasse's gauges also each measured crest (the largest value within half a
+period either side; for Bouscasse's 2.45 periods of record also the crests whose window the
+record's ends cut) against the run's largest value within a quarter period of it; for Faltinsen's
+also the same for linear potential theory started as the run is (from rest, the case's surge
+phase). Bouscasse's reference is over t/T, at the run's forcing period T. For the linear case also the
 amplitude and phase of the response at the forcing frequency (least-squares fit of a constant plus
 sine and cosine at omega and at omega_1, from 2 forcing periods on; it separates the two only over
 several beat periods, 2 pi / (omega_1 - omega) = 3.9 s for surge_linear_small) against the steady-state
@@ -39,9 +44,10 @@ import os
 import numpy as np
 from mpslosh_py import plots
 from mpslosh_py.metrics import (DRY_WINDOW_S, best_lag, crests_against, envelope_rms_difference, fit_harmonics, gridded_running_mean,
-                                offset_before, peak_summary, period_peaks, rms_difference, running_mean,
+                                offset_before, peak_summary, period_peaks, rms_at_points, rms_difference, running_mean,
                                 upward_crossing_period)
-from mpslosh_py.readers import SPHERIC_IMPACTS, VALIDATION_DIR, excitation_omega, read_run, spheric_reference
+from mpslosh_py.readers import (SPHERIC_IMPACTS, VALIDATION_DIR, bouscasse_reference, excitation_omega, read_run,
+                                spheric_reference)
 from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
 
 SPHERIC_PERIOD = 1.6366  # s, steady cycles of the measured roll angle (reference README)
@@ -142,7 +148,7 @@ def faltinsen(data, config, ref_dir):
     t0, t1 = max(t_ref[0], 0.1), min(t[-1], t_ref[-1])
     comparison = reference_comparison(t, eta, t_ref, eta_ref, period, None, t0, t1)
     # the digitised points are sparse (about 17 per second): RMS at the reference points instead of bins
-    comparison["rms_difference"] = float(np.sqrt(np.mean((np.interp(t_ref, t, eta) - eta_ref)[t_ref <= t1] ** 2)))
+    comparison["rms_difference"] = rms_at_points(t, eta, t_ref, eta_ref, t0, t1)
     comparison["reference_peaks"] = peak_summary(t_ref, eta_ref, period)["peaks"]
     # crests about the measured ones, not per period window: the gauge beats (crests 1.1, 2.55,
     # 4.0 s apart by more than T), so [2.6, 3.9) holds only crest 2's flank
@@ -157,6 +163,34 @@ def faltinsen(data, config, ref_dir):
     metrics = {"gauge_left_m": {**run_peaks, "reference": comparison}}
     curves = [("gauge left", "elevation above still water (m)", t, eta,
                [(t_ref, eta_ref, "Faltinsen et al. 2000, digitised"), (t, eta_th, "linear theory, from rest")])]
+    return metrics, curves
+
+
+def bouscasse(data, config, ref_dir):
+    """The gauge 0.05 m from the left wall against Bouscasse et al.'s measured elevation (t/T 8.547 to
+    10.998, at the run's forcing period): RMS at the digitised points, the best lag within half a
+    period and each measured crest against the run's; the per-period peaks of the whole run."""
+    depth = config["fluid"]["box"][5]
+    t, eta = data["time"], data["gauge_left_m"] - depth
+    period = 2 * math.pi / excitation_omega(config)
+    phase_ref, eta_ref = bouscasse_reference(ref_dir)
+    t_ref = phase_ref * period
+    t0, t1 = float(t_ref[0]), min(float(t[-1]), float(t_ref[-1]))
+    if t1 <= t0:
+        comparison = {"window_s": None, "note": f"the run ends at {t[-1]:.3f} s, before the digitised record "
+                                                f"(t/T {phase_ref[0]:.3f}, {t0:.3f} s)"}
+    else:
+        comparison = reference_comparison(t, eta, t_ref, eta_ref, period, peak_summary(t_ref, eta_ref, period)["peaks"],
+                                          t0, t1)
+        comparison["window_periods"] = [t0 / period, t1 / period]
+        # the digitised points are sparse (about 12 per second): RMS at the reference points instead of bins
+        comparison["rms_difference"] = rms_at_points(t, eta, t_ref, eta_ref, t0, t1)
+        # the record holds 2.45 periods: its first and last crests (t/T 8.88, 10.87) lie within half
+        # a period of its ends, so the windows the ends cut count too
+        comparison["crests"] = crests_against(t, eta, t_ref, eta_ref, period, whole_window=False)
+    metrics = {"gauge_left_m": {**peak_summary(t, eta, period), "reference": comparison}}
+    curves = [("gauge left", "elevation above still water (m)", t, eta,
+               (t_ref, eta_ref, "Bouscasse et al. 2013, Series 5, measured (digitised)"))]
     return metrics, curves
 
 
@@ -250,7 +284,7 @@ def generic(data, config, ref_dir):
 
 
 CASES = {"roll_spheric10": spheric, "surge_faltinsen2000": faltinsen, "surge_linear_small": linear,
-         "free_decay": free_decay}
+         "free_decay": free_decay, "shallow_bouscasse2013": bouscasse}
 
 
 def compare_runs(data, other_dir, config):

@@ -106,13 +106,19 @@ def high_frequency_rms(t, y, start, smoothing=0.1):
     return float(np.sqrt(np.mean((y[m] - smooth[m]) ** 2)))
 
 
-def centred_crests(t, y, period):
+def centred_crests(t, y, period, whole_window=True):
     """(time, value) of every sample of y that is the largest within half a period on either side
     (the first of equal ones), with that whole window inside the record. Unlike period_maxima, a
-    crest near k T is found once, whatever the phase: a window edge cannot pick a crest's flank."""
+    crest near k T is found once, whatever the phase: a window edge cannot pick a crest's flank.
+    whole_window=False also takes the crests whose window the record's ends cut (a record a few
+    periods long, such as Bouscasse's 2.45 T), the window then the part inside the record; the
+    record's first and last samples never count, so that a record which starts or ends on a flank
+    does not make that flank a crest."""
     crests = []
     for i in range(len(t)):
-        if t[i] - 0.5 * period < t[0] or t[i] + 0.5 * period > t[-1]:
+        if whole_window and (t[i] - 0.5 * period < t[0] or t[i] + 0.5 * period > t[-1]):
+            continue
+        if not whole_window and i in (0, len(t) - 1):
             continue
         m = np.flatnonzero(np.abs(t - t[i]) <= 0.5 * period)
         if m[int(np.argmax(y[m]))] == i:
@@ -120,11 +126,12 @@ def centred_crests(t, y, period):
     return crests
 
 
-def crests_against(t, y, t_ref, y_ref, period):
-    """Each crest of the reference (centred_crests) against the run's largest sample within a
-    quarter period of it; the crests whose quarter-period window the run covers, as JSON rows."""
+def crests_against(t, y, t_ref, y_ref, period, whole_window=True):
+    """Each crest of the reference (centred_crests, with its whole_window) against the run's largest
+    sample within a quarter period of it; the crests whose quarter-period window the run covers, as
+    JSON rows."""
     rows = []
-    for at, value in centred_crests(t_ref, y_ref, period):
+    for at, value in centred_crests(t_ref, y_ref, period, whole_window):
         m = np.abs(t - at) <= 0.25 * period
         if at - 0.25 * period < t[0] or at + 0.25 * period > t[-1] or not m.any():
             continue
@@ -204,6 +211,16 @@ def rms_difference(t, y, t_ref, y_ref, t0, t1, binning=None):
     if len(common) == 0:
         return None
     return float(np.sqrt(np.mean((a[ia] - b[ib]) ** 2)))
+
+
+def rms_at_points(t, y, t_ref, y_ref, t0, t1):
+    """RMS of (run - reference) at the reference's own times within [t0, t1], the run interpolated
+    linearly there: for sparse digitised points (Faltinsen's about 17 a second, Bouscasse's 12),
+    which BIN-wide bins would leave one or none to a bin; None without any."""
+    m = (t_ref >= t0) & (t_ref <= t1)
+    if not m.any():
+        return None
+    return float(np.sqrt(np.mean((np.interp(t_ref[m], t, y) - y_ref[m]) ** 2)))
 
 
 def envelope_rms_difference(t, y, t_ref, y_ref, t0, t1):

@@ -180,3 +180,15 @@ def spheric_reference(validation_dir=VALIDATION_DIR):
     upper, lower = rows[rows[:, 2] == 1], rows[rows[:, 2] != 1]
     midline = np.column_stack([upper[:, 0], 0.5 * (upper[:, 1] + np.interp(upper[:, 0], lower[:, 0], lower[:, 1]))])
     return {"rows": rows, "upper": upper, "lower": lower, "midline": midline}
+
+
+def bouscasse_reference(validation_dir=VALIDATION_DIR):
+    """Bouscasse et al. (2013) Fig. 19, Series 5, as digitised for PySPH: the wave elevation above
+    still water 0.05 m from the left wall (m) against t/T, T = 2 pi / omega the forcing period,
+    as two numpy arrays (t/T, elevation), in the file's order (t/T 8.547 ... 10.998, 87 points,
+    non-decreasing: a bore's front is two points at one t/T)."""
+    import numpy as np
+    path = os.path.join(validation_dir, "bouscasse2013-shallow-sloshing",
+                        "bouscasse2013_series5_wave_elevation_digitised_pysph.txt")
+    rows = np.loadtxt(path, comments="#")
+    return rows[:, 0], rows[:, 1]

@@ -180,6 +180,37 @@ def test_crests_centred_on_the_reference_not_on_period_windows():
         assert near(row["relative_error"], 0.2, 0.005), row
 
 
+def test_crests_of_a_record_cut_by_its_ends():
+    # crests at k T; a record from 0.1 T to 2.3 T holds those at T and 2 T, the window of 2 T
+    # (to 2.5 T) cut by the end: whole_window=True finds T only, whole_window=False both; the
+    # first sample (a falling flank, the largest of its cut window) never counts
+    T, dt = 1.0, 0.002
+    t = np.arange(0.1, 2.3 + 1e-9, dt)
+    y = np.cos(2 * math.pi * t / T)
+    assert np.allclose([c[0] for c in metrics.centred_crests(t, y, T)], [1.0], atol=dt)
+    assert np.allclose([c[0] for c in metrics.centred_crests(t, y, T, whole_window=False)], [1.0, 2.0], atol=dt)
+    # a record that ends on a rising flank (2.8 T): its last sample, the largest of its cut window, does not count
+    t = np.arange(0.1, 2.8 + 1e-9, dt)
+    y = np.cos(2 * math.pi * t / T)
+    crests = metrics.centred_crests(t, y, T, whole_window=False)
+    assert np.allclose([c[0] for c in crests], [1.0, 2.0], atol=dt), crests
+    rows = metrics.crests_against(t, 1.5 * y, t, y, T, whole_window=False)
+    assert len(rows) == 2 and all(near(r["relative_error"], 0.5, 1e-9) for r in rows), rows
+
+
+def test_rms_at_reference_points():
+    # a run on a fine grid against sparse points: the run interpolated at them, only those in [t0, t1]
+    t = np.linspace(0, 10, 10001)
+    t_ref = np.array([0.5, 2.0, 3.3, 7.1, 9.5])
+    y_ref = np.array([1.0, -1.0, 2.0, 0.5, 100.0])
+    run = 2.0 * t
+    inside = t_ref <= 8.0
+    expected = math.sqrt(np.mean((2.0 * t_ref[inside] - y_ref[inside]) ** 2))
+    assert near(metrics.rms_at_points(t, run, t_ref, y_ref, 0.0, 8.0), expected, 1e-9)
+    assert near(metrics.rms_at_points(t, run, t_ref, y_ref, 1.0, 3.3), math.sqrt((5.0 ** 2 + 4.6 ** 2) / 2), 1e-9)
+    assert metrics.rms_at_points(t, run, t_ref, y_ref, 4.0, 5.0) is None
+
+
 def test_mean_half_range_and_high_frequency_rms():
     T, dt = 1.4, 0.002
     t = np.arange(0, 8, dt)
@@ -309,6 +340,85 @@ def test_best_lag():
     assert near(lag["lag_s"], 0.1, 0.006) and lag["correlation"] > 0.99, lag
     lag = metrics.best_lag(t, np.sin(3.0 * (t + 0.2)), t, np.sin(3.0 * t), 1.0, 9.0, 0.5)
     assert near(lag["lag_s"], -0.2, 0.006), lag
+
+
+# ---------------------------------------------------------------- validate.py: Bouscasse et al. (2013)
+
+BOUSCASSE_OMEGA = 2.0949  # rad/s, cases/shallow_bouscasse2013*.yaml
+
+
+def bouscasse_shape(phase):
+    """A periodic gauge record of t/T with crests of 0.03 m at t/T = k + 0.87 exactly (both harmonics peak there)."""
+    x = 2 * math.pi * (np.asarray(phase) - 0.87)
+    return 0.02 * np.cos(x) + 0.01 * np.cos(2 * x)
+
+
+def bouscasse_reference_dir():
+    """A reference file in the format of Bouscasse's (comments, t/T and elevation columns) in TMP:
+    87 points over t/T 8.547 ... 10.998, unevenly spaced, with the three crests among them."""
+    rng = np.random.default_rng(5)
+    phase = np.sort(np.r_[8.547, 10.998, 8.87, 9.87, 10.87, rng.uniform(8.56, 10.99, 82)])
+    rows = "\n".join(f"{p:.3f} {bouscasse_shape(p):.6f}" for p in phase)
+    folder = os.path.join(TMP, "validation_bouscasse")
+    write(os.path.join(folder, "bouscasse2013-shallow-sloshing", "bouscasse2013_series5_wave_elevation_digitised_pysph.txt"),
+          "# Bouscasse et al. (2013), synthetic\n# col1: t/T [-]  col2: elevation [m]\n" + rows + "\n")
+    return folder
+
+
+def bouscasse_run(t, eta):
+    """What validate.bouscasse reads of a run: probes (the gauge's height) and case_resolved.yaml."""
+    config = {"fluid": {"box": [0, 0, 0, 1.0, 0.1, 0.03]}, "gravity": 9.81,
+              "motion": {"surge": {"amplitude": 0.07, "omega": BOUSCASSE_OMEGA, "phase": 0.0}},
+              "gauges": {"left": [0.05, 0.05]}}
+    return {"time": t, "gauge_left_m": 0.03 + eta}, config
+
+
+def test_bouscasse_reader_and_family():
+    import validate
+    folder = bouscasse_reference_dir()
+    phase, eta = readers.bouscasse_reference(folder)
+    assert len(phase) == 87 and phase[0] == 8.547 and phase[-1] == 10.998 and np.all(np.diff(phase) >= 0), phase
+    assert near(eta[np.searchsorted(phase, 9.87)], 0.03, 1e-9)
+    assert validate.family_of("shallow_bouscasse2013_coarse") == "shallow_bouscasse2013"
+    assert validate.CASES[validate.family_of("shallow_bouscasse2013")] is validate.bouscasse
+
+
+def test_bouscasse_metric_of_the_reference_itself_and_of_a_late_high_copy():
+    import validate
+    folder = bouscasse_reference_dir()
+    T = 2 * math.pi / BOUSCASSE_OMEGA
+    phase_ref, eta_ref = readers.bouscasse_reference(folder)
+    t_ref = phase_ref * T
+    # the reference itself, interpolated onto a 1 ms grid that holds its points: RMS 0, no lag,
+    # the three crests (t/T 8.87, 9.87, 10.87; the first and last within half a period of the
+    # record's ends) exact
+    grid = np.union1d(np.round(np.arange(0, 33.5, 1e-3), 6), t_ref)
+    data, config = bouscasse_run(grid, np.interp(grid, t_ref, eta_ref))
+    metrics_, curves = validate.bouscasse(data, config, folder)
+    ref = metrics_["gauge_left_m"]["reference"]
+    assert np.allclose(ref["window_periods"], [8.547, 10.998], atol=1e-12), ref["window_periods"]
+    # (the lag search steps 5 ms from minus half a period, -1.4996 s: its nearest lag to 0 is 0.4 ms)
+    assert ref["rms_difference"] < 1e-12 and near(ref["lag"]["lag_s"], 0.0, 0.0025) and ref["lag"]["correlation"] > 0.9999, ref
+    assert np.allclose([c["reference_time_s"] / T for c in ref["crests"]], [8.87, 9.87, 10.87], atol=1e-9), ref["crests"]
+    for c in ref["crests"]:
+        assert c["time_s"] == c["reference_time_s"] and abs(c["relative_error"]) < 1e-9, c
+    assert curves[0][4][0] is not None and np.allclose(curves[0][4][0], t_ref)
+    # 20 % high and 0.3 s late (the analytic shape on a 1 ms grid): lag +0.3 s (positive: the run is
+    # late), every crest 0.3 s late and 20 % high, the RMS that of the two at the digitised points
+    t = np.arange(0, 33.5, 1e-3)
+    data, config = bouscasse_run(t, 1.2 * bouscasse_shape((t - 0.3) / T))
+    ref = validate.bouscasse(data, config, folder)[0]["gauge_left_m"]["reference"]
+    assert near(ref["lag"]["lag_s"], 0.3, 0.006) and ref["lag"]["correlation"] > 0.999, ref["lag"]
+    assert len(ref["crests"]) == 3, ref["crests"]
+    for c in ref["crests"]:
+        assert near(c["time_s"] - c["reference_time_s"], 0.3, 1.5e-3) and near(c["relative_error"], 0.2, 1e-3), c
+    expected = math.sqrt(np.mean((1.2 * bouscasse_shape(phase_ref - 0.3 / T) - eta_ref) ** 2))
+    assert near(ref["rms_difference"], expected, 1e-5), (ref["rms_difference"], expected)
+    # a run that stops before the record: no comparison, no error
+    data, config = bouscasse_run(t[t < 5.0], bouscasse_shape(t[t < 5.0] / T))
+    out = validate.bouscasse(data, config, folder)[0]["gauge_left_m"]
+    assert out["reference"]["window_s"] is None and "before the digitised record" in out["reference"]["note"], out
+    assert out["mean_of_peaks"] is not None  # the per-period peaks of what there is
 
 
 # ---------------------------------------------------------------- linear theory
