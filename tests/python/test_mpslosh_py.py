@@ -543,6 +543,26 @@ def test_impact_groups_compare_medians():
     assert compare_impacts.experiment_lines("G", [errors(0.1, None)])[4].endswith(": -"), "no onset at all"
 
 
+def test_study_table_rows_and_observed_order():
+    import study_table
+    # an error that halves with l0 is first order, one that quarters is second order
+    rows = [(0.04, {"e": 0.4}), (0.02, {"e": -0.2}), (0.01, {"e": 0.05}), (0.005, {"e": 0.0})]
+    orders = study_table.observed_orders(rows, "e")
+    assert near(orders[0][2], 1.0, 1e-12) and near(orders[1][2], 2.0, 1e-12), orders
+    assert orders[2][2] is None, "a zero error has no order"
+    # a free-decay run as validate.py and mpslosh leave it: its row names D, l0 and the errors
+    run = os.path.join(TMP, "study_fd")
+    write("study_fd/case_resolved.yaml", "tank:\n  dimensions: 2\nparticles:\n  spacing: 0.0125   # m\n")
+    write("study_fd/summary.json", json.dumps({"dimensions": 2, "fluid_particles": 1280, "steps": 6000,
+                                                "wall_time_s": 75.5, "us_per_particle_step": 9.83}))
+    write("study_fd/validation.json", json.dumps({"family": "free_decay", "metrics": {
+        "theory": {}, "P": {"period_error_rel": -0.0113, "log_decrement": 0.0096}}}))
+    family, spacing, cells, values = study_table.row_of(run)
+    assert family == "free_decay" and spacing == 0.0125 and cells["D"] == "2", cells
+    assert cells["P: period (%), log decrement"] == "-1.13, 0.010", cells
+    assert values["P_period"] == -0.0113
+
+
 # ---------------------------------------------------------------- lattice stability
 
 def test_lattice_stability_of_pair_repulsions():
