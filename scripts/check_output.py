@@ -136,6 +136,15 @@ def check_paraview(args):
                    f"{seen['last_time']} vs {last['time']}"))
     same = np.allclose(fluid["pressure_range"], [p_fluid.min(), p_fluid.max()], rtol=0, atol=1e-9)
     checks.append(("ParaView's fluid pressure range = the HDF5 data's", same, str(fluid["pressure_range"])))
+    dimensions = summary.get("dimensions", 3)
+    corners = 4 if dimensions == 2 else 8  # a quadrilateral in the x-z plane, or a hexahedron
+    tank = seen["leaves"][2] if len(seen["leaves"]) > 2 else None
+    checks.append((f"ParaView's tank outline has {corners} corners ({dimensions}D)",
+                   tank is not None and tank["points"] == corners and tank["cells"] == 1,
+                   str(tank and (tank["points"], tank["cells"]))))
+    if dimensions == 2:
+        y_min, y_max = fluid["bounds"][2], fluid["bounds"][3]
+        checks.append(("2D: ParaView's fluid points all lie in one x-z plane", y_min == y_max, f"y in [{y_min}, {y_max}]"))
     return checks
 
 

@@ -1,7 +1,7 @@
 """Opens an mpslosh output folder's fields.xmf with ParaView and prints what it read, as JSON.
 
 Run with ParaView's Python:  pvpython scripts/paraview_read.py OUTPUT_DIR
-Prints {"reader", "times", "last_time", "leaves": [{"points", "cells", "pressure_range"}, ...]}
+Prints {"reader", "times", "last_time", "leaves": [{"points", "cells", "bounds", "pressure_range"}, ...]}
 for the last time step, the leaves in the order of the grids in the file (fluid, wall, tank:
 Xdmf3ReaderS reads a spatial collection as unnamed pieces). Used by
 scripts/check_output.py paraview to check the XDMF with a real reader.
@@ -27,6 +27,7 @@ def leaves(data, found):
     else:
         pressure = data.GetPointData().GetArray("pressure")
         found.append({"points": data.GetNumberOfPoints(), "cells": data.GetNumberOfCells(),
+                      "bounds": list(data.GetBounds()),
                       "pressure_range": list(pressure.GetRange()) if pressure else None})
     return found
 

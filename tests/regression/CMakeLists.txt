@@ -97,6 +97,12 @@ if(MPS_PVPYTHON)
            COMMAND ${MPS_OUTPUT_CHECK} paraview ${MPS_OUTPUT_ARGS} --pvpython ${MPS_PVPYTHON}
                    --out ${RUN_DIR}/output_paraview)
   set_tests_properties(regression-np2-output-paraview PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+  # 2D: ParaView reads the particles in one x-z plane and the tank as a quadrilateral
+  add_test(NAME regression-np2-plane-output-paraview
+           COMMAND ${MPS_OUTPUT_CHECK} paraview --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                   --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml --pvpython ${MPS_PVPYTHON}
+                   --out ${RUN_DIR}/plane_output_paraview "--run-options=-tank_dimensions 2")
+  set_tests_properties(regression-np2-plane-output-paraview PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 else()
   message(STATUS "pvpython not found: the ParaView reader test is left out (scripts/install-deps.sh installs it)")
 endif()
