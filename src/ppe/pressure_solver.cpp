@@ -314,6 +314,9 @@ PressureSolveReport PressureSolver::solve(ParticleSet &particles, const Neighbor
   assemble(particles, lists);
   PressureSolveReport report;
   throwOnPetscError(solveSystem(particles, rhs, relayout, reuse, report), "PressureSolver: solving the PPE");
+  if (report.solve_error != 0)
+    throw SimulationError("pressure solver failed: PETSc error " + std::to_string(report.solve_error) +
+                          " in KSPSolve (the preconditioner could not be set up on this step's matrix)");
   if (!report.converged())
     throw SimulationError("pressure solve did not converge: " + report.reason_name + " after " +
                           std::to_string(report.iterations) + " iterations (residual " +
@@ -348,7 +351,17 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
 
   PetscCall(KSPSetReusePreconditioner(m_ksp, reuse ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(KSPSetOperators(m_ksp, m_matrix, m_amg_narrow ? m_preconditioning_matrix : m_matrix));
-  PetscCall(KSPSolve(m_ksp, m_rhs, m_solution));
+  // A matrix that the preconditioner cannot set up (hypre refuses a row of non-finite or vanishing
+  // couplings when particles overlap) is a failed step, retried like a diverged solve, not a
+  // fatal PETSc error: PETSc's traceback is kept off the screen and the code goes to the report.
+  PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr));
+  const PetscErrorCode solve_error = KSPSolve(m_ksp, m_rhs, m_solution);
+  PetscCall(PetscPopErrorHandler());
+  report.solve_error = static_cast<int>(m_comm.max(static_cast<std::int64_t>(solve_error)));
+  if (report.solve_error != 0) {
+    m_solves_since_setup = 0; // the next solve sets the preconditioner up anew
+    PetscFunctionReturn(0);
+  }
   PetscCall(KSPGetConvergedReason(m_ksp, &reason));
   PetscCall(KSPGetIterationNumber(m_ksp, &iterations));
   PetscCall(KSPGetResidualNorm(m_ksp, &residual));

@@ -56,7 +56,8 @@ struct PressureSolveReport {
   double residual_norm = 0.0;
   int reason = 0;           ///< KSPConvergedReason
   std::string reason_name;  ///< e.g. "CONVERGED_RTOL"
-  bool converged() const { return reason > 0; }
+  int solve_error = 0;      ///< the PETSc error code KSPSolve returned on any rank (0: none)
+  bool converged() const { return solve_error == 0 && reason > 0; }
 };
 
 class PressureSolver {
