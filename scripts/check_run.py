@@ -36,7 +36,7 @@
       lost, number density ratio within [0.75, 1.25]); the same at twenty times the case's dt for
       0.3 s (steps fail, are taken again at half their dt and the run completes, no particle
       lost); and a forced blow-up (mps.gradient corrected in the paper's scheme, still water at
-      l0 = 0.05 m, unstable) that the speed guard stops: exit 1, one line naming the cause and the last good step.
+      l0 = 0.05 m, tau = time.dt: unstable) that the speed guard stops: exit 1, one line naming the cause and the last good step.
 Exit status 0 when every check holds; the last line says "N passed, M failed".
 """
 import argparse
@@ -520,9 +520,12 @@ def check_stress(args):
             checks.append(("Case A at resonance, twenty times its dt: failing steps are retried and it completes", ok, detail))
     still = os.path.join(os.path.dirname(args.case), "hydrostatic_coarse.yaml")
     blow_up = os.path.join(args.out, "blow_up")
-    # the paper's scheme with the corrected gradient and no repulsion (the default, stop 21, is stable)
+    # the paper's scheme with the corrected gradient and no repulsion (the default is stable), its
+    # density term's tau at the case's time.dt as the paper has it (the default 0.125 l0 / sqrt(g d)
+    # is 4e-3 s here and damps the blow-up out)
     r = run(args, [still, "-mps_gradient", "corrected", "-mps_re_laplacian", "4.01", "-mps_surface_condition", "particles",
-                   "-mps_repulsion_radius", "0", "-mps_collision_distance", "0.5",
+                   "-mps_repulsion_radius", "0", "-mps_collision_distance", "0.5", "-mps_density_time_scale", "1e-3",
+                   "-mps_collision_relaxation", "step",
                    "-particles_spacing", "0.05", "-time_end", "3", "-output_dir", blow_up], timeout=600)
     check = one_line("a forced blow-up is stopped by the speed guard", r, "the flow has become unstable")
     saved = [l for l in r.stderr.splitlines() if "the last good step" in l and ".h5" in l]

@@ -344,6 +344,13 @@ bool MotionConfig::rotates() const {
 
 long CaseConfig::stepCount() const { return static_cast<long>(std::ceil(time_end / dt - 1e-9)); }
 
+double CaseConfig::densityTimeScale() const {
+  return mps.density_time_scale > 0 ? mps.density_time_scale
+                                    : kDensityTimeFactor * spacingCrossingTime(spacing, gravity, depth());
+}
+
+double CaseConfig::calmStep() const { return calmStepLimit(spacing, gravity, depth()); }
+
 CaseConfig defaultCaseConfig() {
   CaseConfig c;
   for (const CaseKey &key : caseKeys())

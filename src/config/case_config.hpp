@@ -60,7 +60,7 @@ struct MpsParameters {
   double re_gradient = 0.0;  ///< l0; number density, gradient, divergence, F (paper sec. 2.2)
   double re_laplacian = 0.0; ///< l0; Laplacian (paper sec. 2.2)
   double gamma = 0.0;        ///< mixed-source blending, paper eq. 8
-  double density_time_scale = 0.0; ///< s; tau of eq. 8's density term (0: time.dt), fixed whatever dt a step takes
+  double density_time_scale = 0.0; ///< s; tau of eq. 8's density term (0: kDensityTimeFactor l0 / sqrt(g d)), fixed whatever dt a step takes
   bool density_compression_only = false; ///< eq. 8's density term only where n* > n0
   SourceDivergence source_divergence = SourceDivergence::Mps; ///< eq. 8's divergence term
   DivergenceRelaxation divergence_relaxation = DivergenceRelaxation::TimeScale; ///< how u^n's divergence leaves eq. 8
@@ -74,6 +74,7 @@ struct MpsParameters {
   SurfaceCondition surface_condition = SurfaceCondition::HalfLayer; ///< where the free surface's P = 0 holds
   double collision_distance = 0.0; ///< l0; collision model (Lee et al. 2011); 0 = off
   double collision_restitution = 0.0;
+  CollisionRelaxation collision_relaxation = CollisionRelaxation::TimeScale; ///< the share of the exchange a step applies
   bool clamp_negative_pressure = false; ///< set P < 0 to 0 after each solve (see ARCHITECTURE.md)
   double shifting = 0.0; ///< A of particle shifting (mps/particle_shifting.hpp); 0 = off
 };
@@ -122,6 +123,12 @@ struct CaseConfig {
   std::vector<SolverOption> solver_options; ///< the ppe.* options as given (case file and command line)
 
   long stepCount() const; ///< steps at the fixed dt (the Courant limit may need more)
+  /// d of l0 / sqrt(g d) (core/model_choices.hpp): the initial fluid block's height.
+  double depth() const { return fluid_hi.z - fluid_lo.z; }
+  /// tau of eq. (8)'s density term: mps.density_time_scale, or kDensityTimeFactor l0 / sqrt(g d).
+  double densityTimeScale() const;
+  /// The largest step still water stood calmly, kCalmStepFactor l0 / sqrt(g d).
+  double calmStep() const;
   /// y of every particle, probe and gauge of a 2D run (tank.dimensions 2): the mid-breadth.
   double planeY() const { return 0.5 * tank_size.y; }
 };

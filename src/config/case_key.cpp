@@ -186,7 +186,8 @@ void addParticlesAndTime(std::vector<CaseKey> &keys) {
                        [](auto &c) -> auto & { return c.dt; }));
   keys.push_back(bound(number("time.courant", "-", 0.2, between(0, false, 0.5, false),
                               "dt <= courant l0 / max |u| of the fluid, chosen after every step (grows at most "
-                              "25 % a step, never above l0 / (6 m/s): docs/stability.md; 0 = fixed dt)"),
+                              "25 % a step, never above the calm step 0.26 l0 / sqrt(g d), d the fluid depth: "
+                              "docs/stability.md; 0 = fixed dt)"),
                        [](auto &c) -> auto & { return c.courant; }));
 }
 
@@ -335,11 +336,13 @@ void addMps(std::vector<CaseKey> &keys) {
   keys.push_back(bound(number("mps.gamma", "-", 0.01, between(0, false, 1, false), "blending of the mixed-source PPE, eq. 8"),
                        [](auto &c) -> auto & { return c.mps.gamma; }));
   keys.push_back(bound(number("mps.density_time_scale", "s", 0.0, nonNegative(),
-                              "time scale tau of eq. 8's number-density term, the same whatever dt a step takes "
-                              "(0: `time.dt`; ARCHITECTURE.md says why)"),
+                              "time scale tau of eq. 8's number-density term and of the collision model's rate, the "
+                              "same whatever dt a step takes (0: 0.125 l0 / sqrt(g d), d the fluid depth; "
+                              "ARCHITECTURE.md says why)"),
                        [](auto &c) -> auto & { return c.mps.density_time_scale; }));
   keys.push_back(bound(flag("mps.density_compression_only", false,
-                            "eq. 8's number-density term acts on compression (n* > n0) only: a deficit under the free "
+                            "experimental (no paper, no convergence study): eq. 8's number-density term acts on compression "
+                            "(n* > n0) only: a deficit under the free "
                             "surface is the kernel's truncation, not an expansion"),
                        [](auto &c) -> auto & { return c.mps.density_compression_only; }));
   keys.push_back(boundChoice(
@@ -373,6 +376,14 @@ void addMps(std::vector<CaseKey> &keys) {
   keys.push_back(bound(number("mps.collision_restitution", "-", 0.2, between(0, false, 1, false),
                               "collision model restitution coefficient"),
                        [](auto &c) -> auto & { return c.mps.collision_restitution; }));
+  keys.push_back(boundChoice(
+      choice("mps.collision_relaxation", "time_scale",
+             {{"step", "all of the exchange each step (Lee et al. 2011): its dissipation follows dt"},
+              {"time_scale", "the share min(1, dt / tau) of it each step, tau mps.density_time_scale: the same per "
+                             "second whatever dt the steps take"}},
+             "how much of the collision model's exchange a step applies"),
+      std::vector<CollisionRelaxation>{CollisionRelaxation::Step, CollisionRelaxation::TimeScale},
+      [](auto &c) -> auto & { return c.mps.collision_relaxation; }));
   keys.push_back(boundChoice(choice("mps.gradient", "corrected_minimum",
                                     {{"conservative", "eq. 5, P_i + P_j (the paper's)"},
                                      {"minimum", "P_j - min P"},
@@ -388,12 +399,14 @@ void addMps(std::vector<CaseKey> &keys) {
                               "0.9 l0 for moving flows (docs/validation.md)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_radius; }));
   keys.push_back(bound(number("mps.repulsion_strength", "-", 1.0, between(0, true, 20, false),
-                              "corrected_minimum: factor on the repulsive part (P_i - min P)"),
+                              "experimental (no paper, no convergence study): corrected_minimum: factor on the repulsive part "
+                              "(P_i - min P)"),
                        [](auto &c) -> auto & { return c.mps.repulsion_strength; }));
   keys.push_back(boundChoice(choice("mps.repulsion_shape", "kernel",
                                     {{"kernel", "eq. 3's W (Khayyer & Gotoh): a still lattice unstable to shear"},
                                      {"wendland", "a Wendland C2 gradient's force r (1 - r/re)^3: a still lattice stable"}},
-                                    "corrected_minimum: pair weight of the repulsive part (P_i - min P)"),
+                                    "corrected_minimum: pair weight of the repulsive part (P_i - min P); `wendland` is experimental (no "
+                                    "paper, no convergence study)"),
                              std::vector<RepulsionShape>{RepulsionShape::Kernel, RepulsionShape::Wendland},
                              [](auto &c) -> auto & { return c.mps.repulsion_shape; }));
   keys.push_back(boundChoice(

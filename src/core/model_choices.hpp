@@ -1,5 +1,6 @@
 #pragma once
 // Model choices shared by the case configuration and the modules that implement them.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -67,13 +68,45 @@ constexpr bool completesRows(SurfaceCondition c) { return c != SurfaceCondition:
 /// move 0.5 (particles.skin - kNeighborListSkin) l0 in a step before the halo misses a neighbour.
 constexpr double kNeighborListSkin = 0.05;
 
-/// A time step above l0 / this speed is past what still water stood calmly (measured by
-/// benchmarks/dt_limit.py: about l0 / (4-5 m/s) at l0 = 0.025 and 0.0125 m, docs/stability.md).
-/// A Courant-limited run (time.courant > 0) keeps dt at or below l0 / kCalmStepSpeed; a fixed
-/// time.dt above it is warned of.
-constexpr double kCalmStepSpeed = 6.0; // m/s
-/// l0 / kCalmStepSpeed, in seconds.
-constexpr double calmStepLimit(double spacing) { return spacing / kCalmStepSpeed; }
+/// The time a long gravity wave takes to cross one spacing, l0 / sqrt(g d) (d the fluid depth):
+/// the unit of the discretisation's time scales below, so that a tank scaled at equal Froude
+/// number and equal l0 / d (Froude similarity) gets the same dimensionless model.
+inline double spacingCrossingTime(double spacing, double gravity, double depth) {
+  return spacing / std::sqrt(gravity * depth);
+}
+
+/// The default tau of eq. (8)'s density term (mps.density_time_scale 0), in l0 / sqrt(g d): the
+/// time.dt that the validation cases of the sloshing tanks were given (0.125 of it in the sway,
+/// free-decay and Case A-D tanks; 0.12-0.16 in the others), kept as a fixed time so that
+/// another time.dt changes the discretisation only, not the model.
+constexpr double kDensityTimeFactor = 0.125;
+
+/// A Courant-limited run (time.courant > 0) keeps dt at or below this many l0 / sqrt(g d); a fixed
+/// time.dt above it is warned of. Still water with the default scheme stays calm up to 0.73-1.07
+/// l0 / sqrt(g d) at depths 0.0625-0.25 m and l0 = 0.025 and 0.0125 m (benchmarks/dt_limit.py,
+/// docs/stability.md): the limit follows l0 / sqrt(g d) within 30 % over a fourfold depth, where
+/// it moves by 46 % in seconds. 0.26 is a margin of 2.8 or more under it, and l0 / (6 m/s) in the
+/// 0.25 m deep tanks, the limit these had before.
+constexpr double kCalmStepFactor = 0.26;
+/// kCalmStepFactor l0 / sqrt(g d), in seconds.
+inline double calmStepLimit(double spacing, double gravity, double depth) {
+  return kCalmStepFactor * spacingCrossingTime(spacing, gravity, depth);
+}
+
+/// How much of the collision model's exchange (Lee et al. 2011) a step applies:
+///  - Step: all of it, each step (Lee et al.'s): a run at a quarter of the step exchanges four
+///    times as often, and its dissipation follows dt (free decay at time.dt 2e-3, 1e-3 and 5e-4 s:
+///    0.79, 2.2 and 8.7 million events).
+///  - TimeScale: the share min(1, dt / tau), tau eq. (8)'s density time scale: a pairwise damping
+///    of approaching close pairs at the rate 1 / tau, the same per second whatever dt the steps
+///    take (as an artificial viscosity is; Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 4.1).
+///    With dt >= tau it is Step.
+enum class CollisionRelaxation { Step, TimeScale };
+
+/// The share of a collision's exchange that a step of dt applies.
+constexpr double collisionShare(CollisionRelaxation relaxation, double dt, double tau) {
+  return relaxation == CollisionRelaxation::Step || dt >= tau ? 1.0 : dt / tau;
+}
 
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };

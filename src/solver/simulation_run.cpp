@@ -469,11 +469,11 @@ void SimulationRun::announce() const {
               static_cast<long long>(m_totals.dummy), m_config.spacing, m_config.dt, m_config.time_end,
               m_config.stepCount(), m_config.courant > 0 ? "; dt shrinks where the Courant limit needs it" : "");
   for (const std::string &note : m_stepper.lattice().fitNotes()) std::printf("mpslosh: warning: %s\n", note.c_str());
-  const double calm_dt = calmStepLimit(m_config.spacing);
+  const double calm_dt = m_config.calmStep();
   if (m_config.dt > calm_dt)
-    std::printf("mpslosh: %s: time.dt = %g s is above l0 / (%g m/s) = %.3g s, a margin under the largest step at "
-                "which still water stayed calm (about l0 / (4 m/s), docs/stability.md)%s%.3g s\n",
-                m_config.courant > 0 ? "note" : "warning", m_config.dt, kCalmStepSpeed, calm_dt,
+    std::printf("mpslosh: %s: time.dt = %g s is above %g l0 / sqrt(g d) = %.3g s, a margin under the largest step "
+                "at which still water stayed calm (0.73-1.07 l0 / sqrt(g d) with the default scheme, docs/stability.md)%s%.3g s\n",
+                m_config.courant > 0 ? "note" : "warning", m_config.dt, kCalmStepFactor, calm_dt,
                 m_config.courant > 0 ? ": the Courant-limited dt stays at or below "
                                      : "; expect steps that fail and are taken again at half their dt, or set time.dt <= ",
                 calm_dt);

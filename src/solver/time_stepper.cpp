@@ -200,7 +200,7 @@ void TimeStepper::checkBlowUp(double max_velocity) const {
 double TimeStepper::largestDt() const {
   // a Courant-limited run knows no speed before its first step and reacts to the last step's
   // speed only: the calm limit keeps a time.dt set too large from kicking the particles first
-  if (m_config.courant > 0) return std::min(m_config.dt, calmStepLimit(m_config.spacing));
+  if (m_config.courant > 0) return std::min(m_config.dt, m_config.calmStep());
   return m_config.dt;
 }
 
@@ -387,8 +387,10 @@ double TimeStepper::resolveCollisions() {
                                                 m_collision_change[i]);
   m_collisions = m_comm.sum(static_cast<std::int64_t>(collisions));
   if (m_collisions == 0) return 0.0;
+  const double share = collisionShare(m_config.mps.collision_relaxation, m_dt, densityTimeScale());
   double shift = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
+    m_collision_change[i] *= share;
     u[i] += m_collision_change[i];
     x[i] += m_dt * m_collision_change[i];
     shift = std::max(shift, m_dt * norm(m_collision_change[i]));
@@ -508,9 +510,7 @@ void TimeStepper::setSurfacePressure() {
   m_halo.gather(p);
 }
 
-double TimeStepper::densityTimeScale() const {
-  return m_config.mps.density_time_scale > 0 ? m_config.mps.density_time_scale : m_config.dt;
-}
+double TimeStepper::densityTimeScale() const { return m_config.densityTimeScale(); }
 
 void TimeStepper::updateSourceRate() {
   // The velocity whose divergence eq. (8) removes, divided by the time it acts over:

@@ -132,7 +132,7 @@ private:
   void updateSourceRate();
   /// The Dirichlet pressure of the surface particles (mps.surface_condition), owned and ghost.
   void setSurfacePressure();
-  /// tau of the density term of eq. (8): mps.density_time_scale, or time.dt when that is 0.
+  /// tau of the density term of eq. (8) and of the collision rate (CaseConfig::densityTimeScale).
   double densityTimeScale() const;
   void correct();
   /// Step 7: particle shifting of the fluid (mps.shifting > 0), on the step's neighbour list.

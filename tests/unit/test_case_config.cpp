@@ -77,6 +77,22 @@ TEST_CASE("a valid case is read with its defaults", "[config]") {
   CHECK(c.stepCount() == 1000);
 }
 
+TEST_CASE("the model's time scales are fixed in l0 / sqrt(g d), whatever time.dt is asked for", "[config]") {
+  const CaseConfig c = readFrom(kValid);
+  const double crossing = c.spacing / std::sqrt(c.gravity * 0.25); // fluid.depth 0.25 m
+  CHECK(c.depth() == Approx(0.25));
+  CHECK(c.densityTimeScale() == Approx(kDensityTimeFactor * crossing));
+  CHECK(readFrom(kValid + "-time_dt 1e-4").densityTimeScale() == Approx(c.densityTimeScale()));
+  CHECK(readFrom(kValid + "-mps_density_time_scale 3e-3").densityTimeScale() == 3e-3);
+  CHECK(c.calmStep() == Approx(kCalmStepFactor * crossing));
+  // a collision's exchange: all of it each step (Lee et al.), or the share dt / tau of it
+  CHECK(c.mps.collision_relaxation == CollisionRelaxation::TimeScale);
+  CHECK(collisionShare(CollisionRelaxation::Step, 1e-4, 1e-3) == 1.0);
+  CHECK(collisionShare(CollisionRelaxation::TimeScale, 1e-4, 1e-3) == Approx(0.1));
+  CHECK(collisionShare(CollisionRelaxation::TimeScale, 2e-3, 1e-3) == 1.0); // never more than all of it
+  CHECK(readFrom(kValid + "-mps_collision_relaxation step").mps.collision_relaxation == CollisionRelaxation::Step);
+}
+
 TEST_CASE("bad values are reported with the key that holds them", "[config]") {
   CHECK_THAT(errorOf("-tank_width 0.35 -tank_height 0.5"), Catch::Contains("missing required key 'tank.length'"));
   CHECK_THAT(errorOf(kValid + "-tank_length -1"), Catch::Contains("tank.length must be positive"));
