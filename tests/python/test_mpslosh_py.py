@@ -563,6 +563,38 @@ def test_study_table_rows_and_observed_order():
     assert values["P_period"] == -0.0113
 
 
+def test_convergence_orders_and_run_metrics():
+    from mpslosh_py import convergence as cv
+    h = [0.04, 0.02, 0.01]
+    # e = 3 h^2 exactly: least squares and every neighbour pair give 2, and |e| falls
+    e = [3 * x ** 2 for x in h]
+    assert near(cv.observed_order(h, e), 2.0, 1e-12) and all(near(p, 2.0, 1e-12) for p in cv.successive_orders(h, e))
+    assert cv.falls_monotonically(h, [0.4, -0.2, 0.05]) and not cv.falls_monotonically(h, [0.4, 0.5, 0.1])
+    assert cv.observed_order(h, [None, 0.0, 0.1]) is None, "one usable point has no slope"
+    # f = 1 + 0.5 h: differences 0.01 and 0.005 at r = 2, first order without knowing the limit 1
+    assert near(cv.self_convergence_order(h, [1 + 0.5 * x for x in h]), 1.0, 1e-12)
+    assert cv.self_convergence_order(h, [1.0, 1.1, 1.0]) is None, "oscillating values have no order"
+    med, lo, hi = cv.median_and_interval([1.0, 2.0, 3.0, 4.0, 5.0, None])
+    assert med == 3.0 and near(lo, 1.2, 1e-12) and near(hi, 4.8, 1e-12), (med, lo, hi)
+    # a still-water run read 1 % high over its window, 2 % low at its first sample
+    t = np.round(np.arange(0, 600) * 1e-3, 6)
+    p = np.full(len(t), 1.01 * 1962.0)
+    p[0] = 0.98 * 1962.0
+    probes_csv("conv_hs", list(t), {"P": list(p)})
+    write("conv_hs/summary.json", '{"case": "hydrostatic_2d", "fluid_particles": 1280, "steps": 600}')
+    write("conv_hs/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
+          "  density: 1000\nprobes:\n  P: [0, 0.175, 0.05]\n")
+    family, values, _ = cv.run_metrics(os.path.join(TMP, "conv_hs"))
+    assert family == "hydrostatic" and near(values["mean"], 0.01, 1e-9) and near(values["first_step"], -0.02, 1e-9)
+    # a SPHERIC run's impacts as validate.py leaves them: signed errors by impact, the mean magnitude
+    write("conv_sp/summary.json", '{"case": "roll_spheric10_2d_coarse"}')
+    write("conv_sp/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
+        {"peak_error_rel": 0.1, "time_error_s": 0.01, "impulse_error_rel_offset_corrected": -0.2},
+        {"peak_error_rel": -0.3, "time_error_s": -0.02, "impulse_error_rel_offset_corrected": 0.1}]}}}}))
+    family, values, _ = cv.run_metrics(os.path.join(TMP, "conv_sp"))
+    assert family == "roll_spheric10" and values["peak2"] == -0.3 and near(values["mean_abs_impulse"], 0.15, 1e-12)
+
+
 # ---------------------------------------------------------------- lattice stability
 
 def test_lattice_stability_of_pair_repulsions():
