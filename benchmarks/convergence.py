@@ -19,6 +19,8 @@ runs/convergence/CASE_PARAM):
   convergence.png   |error| against the parameter on log-log axes, slopes 1 and 2 for scale.
 With --docs DIR the three files are copied to DIR/CASE_PARAM.{md,json,png}.
 
+With --tau-is-dt a dt study sets mps.density_time_scale = time.dt and mps.collision_relaxation
+step in every run: the model in which dt was also a model parameter, to compare with.
 With --scale-dt R a refinement sets time.dt = R l0 at every spacing, so that dt / tau (tau in
 l0 / sqrt(g d)) stays the same. A finished run (summary.json with completed true) is reused: a study interrupted is resumed by
 running the same command again. --options passes more case options to every run (one string).
@@ -71,6 +73,8 @@ def run_once(args, run, option, value, replicate):
             cmd += ["-particles_spacing", repr(args.spacing)]
         if args.scale_dt and option == "particles_spacing":
             cmd += ["-time_dt", repr(args.scale_dt * value)]
+        if args.tau_is_dt and option == "time_dt":
+            cmd += ["-mps_density_time_scale", repr(value), "-mps_collision_relaxation", "step"]
         print("convergence.py: " + " ".join(shlex.quote(c) for c in cmd), flush=True)
         os.makedirs(run, exist_ok=True)
         with open(run + ".log", "w") as log:
@@ -149,19 +153,64 @@ def order_lines(figures):
     return lines
 
 
+def is_relative_error(metric):
+    """An error that is a fraction of its reference (fmt prints it in %)."""
+    return not (metric.endswith("_s") or metric.endswith("_deg") or cv.is_value(metric) or metric.endswith("_m")
+                or metric.endswith("decrement"))
+
+
 def spread_lines(figures):
-    """A dt or Courant study: each metric's largest difference from the finest run's value."""
-    lines = ["", "| metric | finest run's value | largest difference from it | relative |", "|---|---|---|---|"]
+    """A dt or Courant study: each metric's largest difference from the finest run's value, relative
+    to that value (a value), or in % of the reference (an error that is a fraction of it)."""
+    lines = ["", "| metric | finest run's value | largest difference from it | relative (value: of it; "
+             "error in %: of the reference) |", "|---|---|---|---|"]
     for m, pts in figures["metrics"].items():
         finest = min(pts, key=lambda p: p["value"])["median"]
         others = [p["median"] for p in pts if p["median"] is not None]
         if finest is None or len(others) < 2:
             continue
         diff = max(abs(o - finest) for o in others)
-        rel = diff / abs(finest) if finest else None
+        if is_relative_error(m):
+            rel = diff
+        elif cv.is_value(m):
+            rel = diff / abs(finest) if finest else None
+        else:
+            rel = None
         figures.setdefault("spread", {})[m] = {"finest": finest, "largest_difference": diff, "relative": rel}
-        lines.append(f"| {m} | {finest:+.5g} | {diff:.3g} | {'-' if rel is None else f'{100 * rel:.1f} %'} |")
+        lines.append(f"| {m} | {fmt(finest, m)} | {fmt(diff, m).lstrip('+')} | "
+                     f"{'-' if rel is None else f'{100 * rel:.2f} %'} |")
     return lines
+
+
+def plot_spread(figures, label, title, png):
+    """A dt or Courant study: each metric against the parameter, as a difference from the finest
+    run's value (in % of it for a value, in percentage points for an error in %), with the
+    replicates' 90 % interval, and the band of +-3 %."""
+    plt = plots.pyplot()
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for m, pts in figures["metrics"].items():
+        if m.startswith("energy.") and m not in ("energy.collisions", "energy.pressure", "energy.viscosity"):
+            continue
+        finest = min(pts, key=lambda p: p["value"])["median"]
+        if finest is None or finest == 0 or not (is_relative_error(m) or cv.is_value(m)):
+            continue
+        scale = 100.0 if is_relative_error(m) else 100.0 / abs(finest)
+        keep = [p for p in pts if p["median"] is not None]
+        x = [p["value"] for p in keep]
+        y = [(p["median"] - finest) * scale for p in keep]
+        lo = [(p["median"] - p["low"]) * scale if p["low"] is not None else 0 for p in keep]
+        hi = [(p["high"] - p["median"]) * scale if p["high"] is not None else 0 for p in keep]
+        ax.errorbar(x, y, yerr=[lo, hi], fmt="o-", capsize=3, label=m)
+    ax.axhspan(-3, 3, color="0.9", zorder=0, label="+-3 %")
+    ax.set_xscale("log")
+    ax.set_xlabel(label)
+    ax.set_ylabel("difference from the finest run (% of it; errors in %: points)")
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
 
 
 def plot(figures, label, title, png):
@@ -170,10 +219,16 @@ def plot(figures, label, title, png):
     for m, pts in figures["metrics"].items():
         if cv.is_value(m):
             continue
-        h = [p["value"] for p in pts if p["median"] not in (None, 0)]
-        e = [abs(p["median"]) for p in pts if p["median"] not in (None, 0)]
+        keep = [p for p in pts if p["median"] not in (None, 0)]
+        h = [p["value"] for p in keep]
+        e = [abs(p["median"]) for p in keep]
+        # the replicates' 90 % interval of |error|, where they have more than one
+        span = [sorted(abs(v) for v in (p["low"], p["high"], p["median"]) if v is not None) for p in keep]
         if len(h) >= 2:
-            ax.loglog(h, e, "o-", label=m)
+            ax.errorbar(h, e, yerr=[[a - s[0] for a, s in zip(e, span)], [s[-1] - a for a, s in zip(e, span)]],
+                        fmt="o-", capsize=3, label=m)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
     values = figures["values"]
     if len(values) >= 2:
         h0, h1 = max(values), min(values)
@@ -199,6 +254,9 @@ def main():
     ap.add_argument("--spacing", type=float, help="l0 of a dt or Courant study (default: the case's)")
     ap.add_argument("--scale-dt", type=float, default=None, metavar="DT_OVER_L0",
                     help="a refinement at a constant dt / l0: time.dt = this times l0 (s/m)")
+    ap.add_argument("--tau-is-dt", action="store_true",
+                    help="a dt study with tau = time.dt and Lee et al.'s whole collision exchange a step "
+                         "(the model before 2026-12-22), for comparison")
     ap.add_argument("--replicates", type=int, default=1)
     ap.add_argument("--rtol", type=float, default=1e-8, help="the PPE tolerance replicates scale")
     ap.add_argument("--options", default="", help="more case options for every run, one string")
@@ -234,7 +292,8 @@ def main():
         f.write("\n".join(head + table + extra) + "\n")
     with open(os.path.join(out, "convergence.json"), "w") as f:
         json.dump(figures, f, indent=1)
-    plot(figures, label, f"{case_name} {args.options}".strip(), os.path.join(out, "convergence.png"))
+    title = f"{case_name} {args.options}{' (tau = dt)' if args.tau_is_dt else ''}".strip()
+    (plot if kind == "spacings" else plot_spread)(figures, label, title, os.path.join(out, "convergence.png"))
     print("\n".join(table + extra))
     if args.docs:
         os.makedirs(args.docs, exist_ok=True)
