@@ -36,7 +36,8 @@ def still_water(run, t0, t1, probe):
     energy_file = os.path.join(run, "energy.csv")
     if os.path.exists(energy_file):
         energy = readers.probe_table(energy_file)
-        mass = summary["fluid_particles"] * rho * summary["spacing"] ** 3
+        # a particle's mass is rho l0^D (a 2D run's energies are per metre of breadth)
+        mass = summary["fluid_particles"] * rho * summary["spacing"] ** summary.get("dimensions", 3)
         speed = metrics.rms_speed(energy["kinetic_J"], mass)[(energy["time"] > t0) & (energy["time"] <= t1 + 1e-9)]
         figures.update(speed_mean=float(speed.mean()), speed_max=float(speed.max()),
                        speed_share=float(speed.mean()) / math.sqrt(g * depth))
