@@ -131,13 +131,15 @@ def study_table(label, values, rows, metric_names, parameter):
 def order_lines(figures):
     """The observed orders of a refinement study (coarsest first)."""
     lines = ["", "| metric | p (least squares) | p between neighbours | falls at every refinement | "
-             "p without reference (finest three) |", "|---|---|---|---|---|"]
+             "p without reference (finest three) | extrapolated to l0 = 0 with it |", "|---|---|---|---|---|---|"]
     for m, pts in figures["metrics"].items():
         if cv.is_value(m):  # no reference: Roache's order only
             h = [p["value"] for p in pts]
             p_self = cv.self_convergence_order(h, [p["median"] for p in pts])
-            figures.setdefault("orders", {})[m] = {"without_reference": p_self}
-            lines.append(f"| {m} (value) | - | - | - | {'-' if p_self is None else f'{p_self:.2f}'} |")
+            f_ext = cv.richardson_extrapolation(h, [p["median"] for p in pts], p_self)
+            figures.setdefault("orders", {})[m] = {"without_reference": p_self, "extrapolated": f_ext}
+            lines.append(f"| {m} (value) | - | - | - | {'-' if p_self is None else f'{p_self:.2f}'} | "
+                         f"{fmt(f_ext, m)} |")
             continue
         h = [p["value"] for p in pts]
         e = [p["median"] for p in pts]
@@ -145,11 +147,13 @@ def order_lines(figures):
         p_pairs = cv.successive_orders(h, e)
         p_self = cv.self_convergence_order(h, e)
         mono = cv.falls_monotonically(h, e)
+        f_ext = cv.richardson_extrapolation(h, e, p_self)
         figures.setdefault("orders", {})[m] = {"least_squares": p_all, "neighbours": p_pairs,
-                                               "monotone": mono, "without_reference": p_self}
+                                               "monotone": mono, "without_reference": p_self, "extrapolated": f_ext}
         lines.append(f"| {m} | {'-' if p_all is None else f'{p_all:.2f}'} | "
                      + ", ".join("-" if p is None else f"{p:.2f}" for p in p_pairs)
-                     + f" | {'yes' if mono else 'no'} | {'-' if p_self is None else f'{p_self:.2f}'} |")
+                     + f" | {'yes' if mono else 'no'} | {'-' if p_self is None else f'{p_self:.2f}'} | "
+                     + f"{fmt(f_ext, m)} |")
     return lines
 
 

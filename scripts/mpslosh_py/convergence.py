@@ -152,6 +152,15 @@ def self_convergence_order(h, f):
     return math.log(abs(d12) / abs(d23)) / math.log(math.sqrt((h1 / h2) * (h2 / h3)))
 
 
+def richardson_extrapolation(h, f, p):
+    """The value at l0 -> 0 from the finest two values f at h (coarsest first) and the order p
+    (Richardson; Roache's eq. 5.4.2): f_fine + (f_fine - f_coarse) / (r^p - 1); None without p."""
+    if p is None or len(f) < 2 or None in f[-2:] or p <= 0:
+        return None
+    (h1, h2), (f1, f2) = h[-2:], f[-2:]
+    return f2 + (f2 - f1) / ((h1 / h2) ** p - 1)
+
+
 def median_and_interval(values, share=0.90):
     """Median and the central share (90 %) interval of replicate values (None dropped)."""
     v = np.array([x for x in values if x is not None], dtype=float)

@@ -574,6 +574,10 @@ def test_convergence_orders_and_run_metrics():
     # f = 1 + 0.5 h: differences 0.01 and 0.005 at r = 2, first order without knowing the limit 1
     assert near(cv.self_convergence_order(h, [1 + 0.5 * x for x in h]), 1.0, 1e-12)
     assert cv.self_convergence_order(h, [1.0, 1.1, 1.0]) is None, "oscillating values have no order"
+    # f = 2 - 4 h^2: Richardson's value at l0 = 0 with p = 2 is the limit 2 exactly; with p = 1 it is not
+    f = [2 - 4 * x ** 2 for x in h]
+    assert near(cv.richardson_extrapolation(h, f, 2.0), 2.0, 1e-12)
+    assert not near(cv.richardson_extrapolation(h, f, 1.0), 2.0, 1e-4) and cv.richardson_extrapolation(h, f, None) is None
     med, lo, hi = cv.median_and_interval([1.0, 2.0, 3.0, 4.0, 5.0, None])
     assert med == 3.0 and near(lo, 1.2, 1e-12) and near(hi, 4.8, 1e-12), (med, lo, hi)
     # a still-water run read 1 % high over its window, 2 % low at its first sample
