@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/petsc_check.hpp"
+#include <HYPRE_utilities.h>
 
 #include <algorithm>
 #include <cmath>
@@ -324,6 +325,18 @@ PressureSolveReport PressureSolver::solve(ParticleSet &particles, const Neighbor
   return report;
 }
 
+void PressureSolver::releaseFailedPreconditioner() {
+  // hypre's error flag is global and sticky: after a failed setup every later hypre call,
+  // destroying the failed objects included, returns it, and PETSc's next KSPReset would take
+  // that for a new error (and crash in the half-destroyed objects). Clear it, release the
+  // preconditioner with errors returned rather than raised, and clear what the release left.
+  HYPRE_ClearAllErrors();
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  KSPReset(m_ksp);
+  PetscPopErrorHandler();
+  HYPRE_ClearAllErrors();
+}
+
 PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout,
                                            bool reuse, PressureSolveReport &report) {
   PetscScalar *b = nullptr, *p = nullptr;
@@ -359,6 +372,7 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   PetscCall(PetscPopErrorHandler());
   report.solve_error = static_cast<int>(m_comm.max(static_cast<std::int64_t>(solve_error)));
   if (report.solve_error != 0) {
+    releaseFailedPreconditioner();
     m_solves_since_setup = 0; // the next solve sets the preconditioner up anew
     PetscFunctionReturn(0);
   }

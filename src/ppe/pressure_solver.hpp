@@ -110,6 +110,8 @@ private:
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,
                              PressureSolveReport &report);
+  /// After a KSPSolve that failed inside hypre: clear hypre's error flag and release the preconditioner.
+  void releaseFailedPreconditioner();
 
   Communicator m_comm;
   const MpsOperators &m_operators;
