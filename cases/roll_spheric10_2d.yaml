@@ -4,7 +4,7 @@
 # model scale sloshing impacts") measured this tank's impacts to be two-dimensional, and
 # DualSPHysics's own SPHERIC sloshing example is 2D at dp = 0.002 m, this case's l0: 450 columns,
 # 46 layers (0.093 m is 46.5 l0: the lattice holds 1.1 % less water, its level 1 mm low), about
-# 20 700 fluid particles. dt up to 3e-4 s (the calm limit l0 / (6 m/s) is 3.3e-4 s), time.courant
+# 20 700 fluid particles. dt up to 3e-4 s (the calm limit 0.26 l0 / sqrt(g d) is 5.4e-4 s), time.courant
 # 0.2 below it. 8 s: the four measured impacts (2.375, 4.067, 5.672, 7.303 s) and 0.2 s after
 # the last. roll_spheric10_2d_coarse.yaml is the same at 0.004 m.
 tank: {dimensions: 2, length: 0.9, width: 0.062, height: 0.508}

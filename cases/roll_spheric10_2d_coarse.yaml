@@ -4,8 +4,8 @@
 # model scale sloshing impacts") measured this tank's impacts to be two-dimensional, and
 # DualSPHysics's own SPHERIC sloshing example is 2D at dp = 0.002 m (roll_spheric10_2d.yaml).
 # Coarse: l0 = 0.004 m, 225 columns, 23 layers (0.093 m is 23.25 l0: 1.1 % less water, its level
-# 1 mm low), about 5 200 fluid particles. dt up to 6e-4 s (the calm limit l0 / (6 m/s) is
-# 6.7e-4 s), time.courant 0.2 below it. 8 s: the four measured impacts (2.375, 4.067, 5.672,
+# 1 mm low), about 5 200 fluid particles. dt up to 6e-4 s (the calm limit 0.26 l0 / sqrt(g d) is
+# 1.1e-3 s), time.courant 0.2 below it. 8 s: the four measured impacts (2.375, 4.067, 5.672,
 # 7.303 s) and 0.2 s after the last.
 tank: {dimensions: 2, length: 0.9, width: 0.062, height: 0.508}
 fluid: {depth: 0.093, density: 998, viscosity: 8.96e-7}

@@ -26,7 +26,7 @@
 # Resolution: fine, l0 = 0.0015 m: 20 layers of water (PySPH's default is h/6 = 0.005 m), 666 columns
 # (the length is 666.7 l0: mpslosh shares the misfit between the walls and notes it; 0.1 % less
 # water, the still level 0.03 mm low), about 13 300 fluid particles; dt up to 2e-4 s (the calm limit
-# l0 / (6 m/s) is 2.5e-4 s), time.courant 0.2 below that above 1.5 m/s; 33.5 s (11.17 T: the last
+# 0.26 l0 / sqrt(g d) is 7.2e-4 s), time.courant 0.2 below that above 1.5 m/s; 33.5 s (11.17 T: the last
 # measured crest, 10.87 T, and a quarter period after it), about 168 000 steps; the gauge every 1 ms.
 tank: {dimensions: 2, length: 1.0, width: 0.1, height: 0.2}
 fluid: {depth: 0.03, density: 1000, viscosity: 1.0e-6}

@@ -25,7 +25,7 @@
 # started (a ramp?) are not in the reference README and were not checked against the paper.
 # Resolution: coarse, l0 = 0.003 m: 10 layers of water, 333 columns (the length is 333.3 l0: mpslosh
 # shares the misfit between the walls and notes it; 0.1 % less water, the still level 0.03 mm low),
-# about 3 300 fluid particles; dt up to 4e-4 s (the calm limit l0 / (6 m/s) is 5e-4 s), time.courant
+# about 3 300 fluid particles; dt up to 4e-4 s (the calm limit 0.26 l0 / sqrt(g d) is 1.4e-3 s), time.courant
 # 0.2 below that above 1.5 m/s; 33.5 s (11.17 T: the last measured crest, 10.87 T, and a quarter
 # period after it), about 84 000 steps. shallow_bouscasse2013.yaml is the fine one.
 tank: {dimensions: 2, length: 1.0, width: 0.1, height: 0.2}
