@@ -187,6 +187,7 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
     const std::size_t i = m_row_particle[r];
     const std::size_t first = out.columns.size(), first_off = out.off_columns.size();
     double diagonal = surface[i] ? m_identity_scale : 0.0;
+    bool anchored = surface[i] != 0;
     if (!surface[i])
       for (std::int64_t k = neighbors.begin(i); k < neighbors.end(i); ++k) {
         const std::size_t j = neighbors.index[k];
@@ -196,7 +197,10 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
         if (r2 >= re2) continue;
         const double a = scale * weight(std::sqrt(r2));
         diagonal += a;
-        if (surface[j]) continue;
+        if (surface[j]) {
+          anchored = true;
+          continue;
+        }
         const std::int64_t column = row_of[j];
         if (column >= m_row_start && column < row_end) {
           out.columns.push_back(static_cast<PetscInt>(column - m_row_start));
@@ -213,12 +217,41 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
             static_cast<PetscInt>(out.off_columns.size() - first_off));
     out.offset.push_back(static_cast<PetscInt>(out.columns.size()));
     out.off_offset.push_back(static_cast<PetscInt>(out.off_columns.size()));
+    out.anchored.push_back(anchored || out.off_columns.size() > first_off);
   }
+}
+
+std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows, std::vector<char> &pinned) const {
+  const std::int64_t count = static_cast<std::int64_t>(rows.anchored.size());
+  pinned.assign(count, 0);
+  // breadth-first from every anchored row over the local couplings: what it does not reach floats
+  std::vector<char> reached(rows.anchored.begin(), rows.anchored.end());
+  std::vector<PetscInt> queue;
+  for (std::int64_t r = 0; r < count; ++r)
+    if (rows.anchored[r]) queue.push_back(static_cast<PetscInt>(r));
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const PetscInt r = queue[head];
+    for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
+      if (!reached[rows.columns[k]]) {
+        reached[rows.columns[k]] = 1;
+        queue.push_back(rows.columns[k]);
+      }
+  }
+  std::int64_t floating = 0;
+  for (std::int64_t r = 0; r < count; ++r) {
+    if (reached[r]) continue;
+    pinned[r] = 1;
+    ++floating;
+    for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
+      rows.values[k] = rows.columns[k] == r ? m_identity_scale : 0.0;
+  }
+  return floating;
 }
 
 void PressureSolver::LocalRows::clear() {
   offset.assign(1, 0);
   off_offset.assign(1, 0);
+  anchored.clear();
   columns.clear();
   values.clear();
   off_columns.clear();
@@ -276,10 +309,13 @@ PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, cons
   PetscCall(MatDestroy(&m_matrix));
   PetscCall(MatDestroy(&m_preconditioning_matrix));
   emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_wide_rows);
+  m_floating_rows = pinFloatingClusters(m_wide_rows, m_pinned_rows);
   PetscCall(createMatrix(m_wide_rows, m_matrix));
   if (m_amg_narrow) {
     emitRows(particles, lists.narrow(), m_narrow_laplacian.laplacianWeight(), m_narrow_laplacian.laplacianScale(),
              m_narrow_rows);
+    // the preconditioner's operator has fewer couplings: it may float where the matrix does not
+    pinFloatingClusters(m_narrow_rows, m_pinned_narrow_rows);
     PetscCall(createMatrix(m_narrow_rows, m_preconditioning_matrix));
   }
   PetscCall(PetscLogEventEnd(m_assembly_event, 0, 0, 0, 0));
@@ -357,11 +393,13 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
     const std::size_t i = m_row_particle[r];
     // a surface row is the identity scaled: its solution is the Dirichlet pressure it carries
     b[r] = particles.surface()[i] ? m_identity_scale * pressure[i] : -rhs[i];
-    p[r] = pressure[i];
+    if (m_pinned_rows[r]) b[r] = 0.0; // a cluster without a surface is held at P = 0
+    p[r] = m_pinned_rows[r] ? 0.0 : pressure[i];
   }
   PetscCall(VecRestoreArray(m_rhs, &b));
   PetscCall(VecRestoreArray(m_solution, &p));
 
+  report.floating_rows = m_comm.sum(m_floating_rows);
   PetscCall(KSPSetReusePreconditioner(m_ksp, reuse ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(KSPSetOperators(m_ksp, m_matrix, m_amg_narrow ? m_preconditioning_matrix : m_matrix));
   // A matrix that the preconditioner cannot set up (hypre refuses a row of non-finite or vanishing

@@ -11,6 +11,12 @@
 // positive definite, so CG applies. A surface particle keeps its row as a scaled identity row
 // whose right-hand side gives the pressure it carries (0, or mps.surface_condition half_layer's),
 // so the row count does not change when particles reach or leave the surface.
+// A cluster of interior rows that reaches no surface particle (a clump of fluid and wet wall
+// particles cut off from the water, its number density made up by the wall and dummy
+// particles around it) would make the matrix singular: its pressure is fixed only up to a
+// constant, and its right-hand side seldom sums to zero, so CG diverges or BoomerAMG cannot be
+// set up. Such a cluster, found within one rank's rows, is held at P = 0 as a free surface is
+// (pinFloatingClusters); one that spans ranks is not found.
 //
 // Solver: KSP with options prefix "ppe_", default CG + hypre BoomerAMG with HMIS coarsening,
 // ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5, l1-Gauss-Seidel
@@ -57,6 +63,7 @@ struct PressureSolveReport {
   int reason = 0;           ///< KSPConvergedReason
   std::string reason_name;  ///< e.g. "CONVERGED_RTOL"
   int solve_error = 0;      ///< the PETSc error code KSPSolve returned on any rank (0: none)
+  std::int64_t floating_rows = 0; ///< rows of clusters without a surface held at P = 0, over all ranks
   bool converged() const { return solve_error == 0 && reason > 0; }
 };
 
@@ -100,6 +107,9 @@ private:
   struct LocalRows {
     std::vector<PetscInt> offset, columns, off_offset, off_columns;
     std::vector<PetscScalar> values, off_values;
+    /// per row: a surface row, or one with a surface neighbour (its diagonal exceeds the sum of
+    /// its couplings), or one coupled to another rank's rows: any of them anchors its cluster
+    std::vector<char> anchored;
     void clear();
   };
   /// The local rows of eq. (6) with coefficient scale W(r) over `neighbors`.
@@ -107,6 +117,11 @@ private:
                 LocalRows &out) const;
   PetscErrorCode createMatrix(LocalRows &rows, Mat &matrix);
   static void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
+  /// Rewrites the rows of every cluster of `rows` (rows joined by their local couplings) that no
+  /// anchored row reaches into scaled identity rows (P = 0); `pinned` gets 1 for those rows.
+  /// Returns their number. The couplings inside such a cluster all vanish together, so the
+  /// matrix stays symmetric.
+  std::int64_t pinFloatingClusters(LocalRows &rows, std::vector<char> &pinned) const;
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,
                              PressureSolveReport &report);
@@ -120,6 +135,8 @@ private:
   bool m_amg_narrow = false;
   Mat m_preconditioning_matrix = nullptr;
   LocalRows m_wide_rows, m_narrow_rows; ///< the arrays of m_matrix and m_preconditioning_matrix (AIJ)
+  std::vector<char> m_pinned_rows, m_pinned_narrow_rows; ///< pinFloatingClusters' rows held at P = 0
+  std::int64_t m_floating_rows = 0;     ///< this rank's pinned rows of m_matrix at the last assembly
   double m_identity_scale;
   KSP m_ksp = nullptr;
   Mat m_matrix = nullptr;

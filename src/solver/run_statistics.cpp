@@ -16,6 +16,7 @@ void RunStatistics::add(const StepFigures &step, double courant) {
   max_density_ratio = std::max(max_density_ratio, step.max_density_ratio);
   wall_clamps += static_cast<std::int64_t>(step.wall_clamps);
   collisions += static_cast<std::int64_t>(step.collisions);
+  floating_rows += static_cast<std::int64_t>(step.floating_rows);
   min_dt = std::min(min_dt, step.dt);
 }
 

@@ -19,6 +19,7 @@ struct StepFigures {
   double bad_particle = -1.0;     ///< global id of a particle with a non-finite value, -1 if none
   double wall_clamps = 0.0;       ///< fluid particles put back inside the tank this step
   int ksp_iterations = 0;
+  double floating_rows = 0.0; ///< PPE rows of clusters without a surface held at P = 0 this step
   double ksp_residual = 0.0;
   double imbalance = 1.0;    ///< max over mean of the work per rank at the step's start
   double dt = 0.0;           ///< s, the step's time step
@@ -36,6 +37,7 @@ struct RunStatistics {
   double max_density_ratio = 0.0;
   std::int64_t wall_clamps = 0;
   std::int64_t collisions = 0;
+  std::int64_t floating_rows = 0; ///< PPE rows held at P = 0 as clusters without a surface, summed over steps
   double first_mean_density_ratio = 0.0; ///< of the first step: the fluid volume's drift is last / first
   double last_mean_density_ratio = 0.0;
   double min_dt = std::numeric_limits<double>::max();

@@ -234,6 +234,7 @@ struct LoopState {
                                  {"min_dt", stats.min_dt},
                                  {"step_retries", static_cast<double>(step_retries)},
                                  {"collisions", static_cast<double>(stats.collisions)},
+                                 {"floating_rows", static_cast<double>(stats.floating_rows)},
                                  {"first_mean_density_ratio", stats.first_mean_density_ratio},
                                  {"last_mean_density_ratio", stats.last_mean_density_ratio}};
     for (std::size_t s = 0; s < kStageCount; ++s)
@@ -280,6 +281,7 @@ struct LoopState {
     // came later too: 0 from a checkpoint without them
     step_retries = static_cast<long>(getOrZero("step_retries"));
     stats.collisions = static_cast<std::int64_t>(getOrZero("collisions"));
+    stats.floating_rows = static_cast<std::int64_t>(getOrZero("floating_rows"));
     stats.first_mean_density_ratio = getOrZero("first_mean_density_ratio");
     stats.last_mean_density_ratio = getOrZero("last_mean_density_ratio");
     energy_initial = getOrZero("energy_initial");
@@ -333,6 +335,7 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
       << "  \"particles_lost\": " << lost << ",\n"
       << "  \"wall_clamps\": " << stats.wall_clamps << ",\n"
       << "  \"collisions\": " << stats.collisions << ",\n"
+      << "  \"ppe_floating_rows\": " << stats.floating_rows << ",\n"
       << "  \"max_velocity\": " << stats.max_velocity << ",\n"
       << "  \"max_courant\": " << stats.max_courant << ",\n"
       << "  \"min_number_density_ratio\": " << stats.min_density_ratio << ",\n"

@@ -151,6 +151,7 @@ StepFigures TimeStepper::advance() {
   StepFigures figures = reduceFigures(clamps);
   figures.dt = m_dt;
   figures.ksp_iterations = solve.iterations;
+  figures.floating_rows = static_cast<double>(solve.floating_rows);
   figures.ksp_residual = solve.residual_norm;
   figures.imbalance = m_imbalance;
   figures.repartitioned = m_repartitioned;

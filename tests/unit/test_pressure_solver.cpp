@@ -95,6 +95,45 @@ TEST_CASE("still water: the PPE gives hydrostatic pressure below the surface lay
   CHECK(low_max - low_min < 0.15);
 }
 
+TEST_CASE("a cluster of interior rows that reaches no surface particle is held at P = 0", "[ppe]") {
+  // still water, and a 2 x 2 x 2 clump of fluid particles flagged interior 0.5 m above it, out
+  // of everything's reach: its rows couple only to one another with a diagonal equal to the sum
+  // of their couplings, a singular block (P fixed up to a constant) whose right-hand side here
+  // does not sum to zero, so that CG could not converge on it
+  StillTank tank;
+  const double l0 = tank.config.spacing, rho = 1000, g = 9.81;
+  const std::size_t water = tank.particles.ownedCount();
+  GlobalId id = static_cast<GlobalId>(water);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) tank.particles.addOwned({0.2 + i * l0, 0.1 + j * l0, 0.8 + k * l0}, ParticleKind::Fluid, id++);
+  buildNeighborList(tank.particles.position(), tank.particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, tank.list);
+  test::classifyAll(tank.particles, tank.ops, tank.list, tank.config.tank_size);
+  for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) tank.particles.surface()[c] = 0;
+
+  const Communicator comm(PETSC_COMM_WORLD);
+  PressureSolver solver(comm, tank.ops);
+  solver.numberRows(tank.particles, tank.list);
+  std::vector<double> rhs = knownShareRhs(tank, {0, 0, -rho * g}, false);
+  for (std::size_t c = water; c < rhs.size(); ++c) rhs[c] = 1e5 * static_cast<double>(c - water + 1);
+  const PressureSolveReport report = solver.solve(tank.particles, tank.list, rhs);
+  CHECK(report.floating_rows == 8);
+  for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) CHECK(tank.particles.pressure()[c] == 0.0);
+
+  // the water's solution is the one without the clump
+  StillTank alone;
+  PressureSolver alone_solver(comm, alone.ops);
+  alone_solver.numberRows(alone.particles, alone.list);
+  const PressureSolveReport alone_report =
+      alone_solver.solve(alone.particles, alone.list, knownShareRhs(alone, {0, 0, -rho * g}, false));
+  CHECK(alone_report.floating_rows == 0);
+  double largest = 0;
+  for (std::size_t i = 0; i < water; ++i)
+    largest = std::max(largest, std::abs(tank.particles.pressure()[i] - alone.particles.pressure()[i]));
+  INFO("largest difference from the water alone: " << largest << " Pa");
+  CHECK(largest < 1e-6 * rho * g * l0);
+}
+
 namespace {
 /// Still water's PPE with no source: the right-hand side is the known share of eq. (6) alone
 /// (MpsOperators::knownLaplacian), so that the solution shows where the boundary conditions put
