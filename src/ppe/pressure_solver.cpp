@@ -221,9 +221,9 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
   }
 }
 
-std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows, std::vector<char> &pinned) const {
+std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows) const {
   const std::int64_t count = static_cast<std::int64_t>(rows.anchored.size());
-  pinned.assign(count, 0);
+  rows.pinned.assign(count, 0);
   // breadth-first from every anchored row over the local couplings: what it does not reach floats
   std::vector<char> reached(rows.anchored.begin(), rows.anchored.end());
   std::vector<PetscInt> queue;
@@ -240,7 +240,7 @@ std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows, std::vector<ch
   std::int64_t floating = 0;
   for (std::int64_t r = 0; r < count; ++r) {
     if (reached[r]) continue;
-    pinned[r] = 1;
+    rows.pinned[r] = 1;
     ++floating;
     for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
       rows.values[k] = rows.columns[k] == r ? m_identity_scale : 0.0;
@@ -309,13 +309,13 @@ PetscErrorCode PressureSolver::assembleMatrix(const ParticleSet &particles, cons
   PetscCall(MatDestroy(&m_matrix));
   PetscCall(MatDestroy(&m_preconditioning_matrix));
   emitRows(particles, lists.wide, m_operators.laplacianWeight(), m_operators.laplacianScale(), m_wide_rows);
-  m_floating_rows = pinFloatingClusters(m_wide_rows, m_pinned_rows);
+  m_floating_rows = pinFloatingClusters(m_wide_rows);
   PetscCall(createMatrix(m_wide_rows, m_matrix));
   if (m_amg_narrow) {
     emitRows(particles, lists.narrow(), m_narrow_laplacian.laplacianWeight(), m_narrow_laplacian.laplacianScale(),
              m_narrow_rows);
     // the preconditioner's operator has fewer couplings: it may float where the matrix does not
-    pinFloatingClusters(m_narrow_rows, m_pinned_narrow_rows);
+    pinFloatingClusters(m_narrow_rows);
     PetscCall(createMatrix(m_narrow_rows, m_preconditioning_matrix));
   }
   PetscCall(PetscLogEventEnd(m_assembly_event, 0, 0, 0, 0));
@@ -392,14 +392,15 @@ PetscErrorCode PressureSolver::solveSystem(ParticleSet &particles, const std::ve
   for (std::int64_t r = 0; r < m_local_rows; ++r) {
     const std::size_t i = m_row_particle[r];
     // a surface row is the identity scaled: its solution is the Dirichlet pressure it carries
-    b[r] = particles.surface()[i] ? m_identity_scale * pressure[i] : -rhs[i];
-    if (m_pinned_rows[r]) b[r] = 0.0; // a cluster without a surface is held at P = 0
-    p[r] = m_pinned_rows[r] ? 0.0 : pressure[i];
+    // a cluster without a surface (pinned) is held at P = 0 the same way
+    const bool pinned = m_wide_rows.pinned[r] != 0;
+    b[r] = pinned ? 0.0 : particles.surface()[i] ? m_identity_scale * pressure[i] : -rhs[i];
+    p[r] = pinned ? 0.0 : pressure[i];
   }
   PetscCall(VecRestoreArray(m_rhs, &b));
   PetscCall(VecRestoreArray(m_solution, &p));
 
-  report.floating_rows = m_comm.sum(m_floating_rows);
+  report.floating_rows = m_floating_rows;
   PetscCall(KSPSetReusePreconditioner(m_ksp, reuse ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(KSPSetOperators(m_ksp, m_matrix, m_amg_narrow ? m_preconditioning_matrix : m_matrix));
   // A matrix that the preconditioner cannot set up (hypre refuses a row of non-finite or vanishing

@@ -63,7 +63,8 @@ struct PressureSolveReport {
   int reason = 0;           ///< KSPConvergedReason
   std::string reason_name;  ///< e.g. "CONVERGED_RTOL"
   int solve_error = 0;      ///< the PETSc error code KSPSolve returned on any rank (0: none)
-  std::int64_t floating_rows = 0; ///< rows of clusters without a surface held at P = 0, over all ranks
+  std::int64_t floating_rows = 0; ///< this rank's rows of clusters without a surface held at P = 0 (the step's
+                                  ///< figures sum it over the ranks with the others)
   bool converged() const { return solve_error == 0 && reason > 0; }
 };
 
@@ -110,6 +111,7 @@ private:
     /// per row: a surface row, or one with a surface neighbour (its diagonal exceeds the sum of
     /// its couplings), or one coupled to another rank's rows: any of them anchors its cluster
     std::vector<char> anchored;
+    std::vector<char> pinned; ///< per row: held at P = 0 by pinFloatingClusters
     void clear();
   };
   /// The local rows of eq. (6) with coefficient scale W(r) over `neighbors`.
@@ -118,10 +120,10 @@ private:
   PetscErrorCode createMatrix(LocalRows &rows, Mat &matrix);
   static void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
   /// Rewrites the rows of every cluster of `rows` (rows joined by their local couplings) that no
-  /// anchored row reaches into scaled identity rows (P = 0); `pinned` gets 1 for those rows.
+  /// anchored row reaches into scaled identity rows (P = 0) and marks them in `rows.pinned`.
   /// Returns their number. The couplings inside such a cluster all vanish together, so the
   /// matrix stays symmetric.
-  std::int64_t pinFloatingClusters(LocalRows &rows, std::vector<char> &pinned) const;
+  std::int64_t pinFloatingClusters(LocalRows &rows) const;
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,
                              PressureSolveReport &report);
@@ -135,7 +137,6 @@ private:
   bool m_amg_narrow = false;
   Mat m_preconditioning_matrix = nullptr;
   LocalRows m_wide_rows, m_narrow_rows; ///< the arrays of m_matrix and m_preconditioning_matrix (AIJ)
-  std::vector<char> m_pinned_rows, m_pinned_narrow_rows; ///< pinFloatingClusters' rows held at P = 0
   std::int64_t m_floating_rows = 0;     ///< this rank's pinned rows of m_matrix at the last assembly
   double m_identity_scale;
   KSP m_ksp = nullptr;

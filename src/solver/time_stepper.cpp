@@ -148,10 +148,9 @@ StepFigures TimeStepper::advance() {
   m_time = m_dt_origin_time + static_cast<double>(m_step - m_dt_origin_step) * m_dt;
   m_previous_dt = m_dt;
 
-  StepFigures figures = reduceFigures(clamps);
+  StepFigures figures = reduceFigures(clamps, static_cast<double>(solve.floating_rows));
   figures.dt = m_dt;
   figures.ksp_iterations = solve.iterations;
-  figures.floating_rows = static_cast<double>(solve.floating_rows);
   figures.ksp_residual = solve.residual_norm;
   figures.imbalance = m_imbalance;
   figures.repartitioned = m_repartitioned;
@@ -388,7 +387,7 @@ double TimeStepper::resolveCollisions() {
                                                 m_collision_change[i]);
   m_collisions = m_comm.sum(static_cast<std::int64_t>(collisions));
   if (m_collisions == 0) return 0.0;
-  const double share = collisionShare(m_config.mps.collision_relaxation, m_dt, densityTimeScale());
+  const double share = collisionShare(m_config.mps.collision_relaxation, m_dt, m_config.densityTimeScale());
   double shift = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     m_collision_change[i] *= share;
@@ -449,7 +448,7 @@ PressureSolveReport TimeStepper::solvePressure() {
   const auto &x = m_particles.position();
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
-  const MixedSource source{m_config.density, m_config.mps.gamma, densityTimeScale(), n0,
+  const MixedSource source{m_config.density, m_config.mps.gamma, m_config.densityTimeScale(), n0,
                            m_config.mps.density_compression_only};
   m_pressure.numberRows(m_particles, m_neighbors);
   m_halo.gather(m_particles.ppeRow());
@@ -511,8 +510,6 @@ void TimeStepper::setSurfacePressure() {
   m_halo.gather(p);
 }
 
-double TimeStepper::densityTimeScale() const { return m_config.densityTimeScale(); }
-
 void TimeStepper::updateSourceRate() {
   // The velocity whose divergence eq. (8) removes, divided by the time it acts over:
   //  - fluid: u^n / T + (u* - u^n) / dt. The divergence that the last step left in u^n (the
@@ -528,7 +525,7 @@ void TimeStepper::updateSourceRate() {
   const auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
   const double old_divergence_time =
-      oldDivergenceTime(m_config.mps.divergence_relaxation, m_previous_dt, m_dt, densityTimeScale());
+      oldDivergenceTime(m_config.mps.divergence_relaxation, m_previous_dt, m_dt, m_config.densityTimeScale());
   m_source_rate.resize(m_particles.size());
   for (std::size_t i = 0; i < owned; ++i) {
     if (m_particles.isFluid(i))
@@ -702,15 +699,15 @@ std::string TimeStepper::describeFastest(double displacement) const {
   return text;
 }
 
-StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
+StepFigures TimeStepper::reduceFigures(double wall_clamps, double floating_rows) const {
   const auto &x = m_particles.position();
   const auto &u = m_particles.velocity();
   const auto &n = m_particles.numberDensity();
   const double n0 = m_operators.reference().n0_gradient;
   // maxima over ranks: [max |u|, max displacement, -min ratio, max ratio, bad id]
   std::vector<double> local{0.0, 0.0, -1e300, 0.0, -1.0};
-  // sums over ranks: [wall clamps, n*/n0 and count of fluid not on the surface]
-  std::vector<double> summed{wall_clamps, 0.0, 0.0};
+  // sums over ranks: [wall clamps, n*/n0 and count of fluid not on the surface, PPE rows pinned]
+  std::vector<double> summed{wall_clamps, 0.0, 0.0, floating_rows};
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i) {
     if (!m_particles.isFluid(i)) continue;
     const double speed = norm(u[i]);
@@ -739,6 +736,7 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps) const {
   const std::vector<double> sums = m_comm.sum(summed);
   f.wall_clamps = sums[0];
   f.mean_density_ratio = sums[2] > 0 ? sums[1] / sums[2] : 0.0;
+  f.floating_rows = sums[3];
   f.collisions = static_cast<double>(m_collisions);
   if (m_energy_budget) f.energy = reduceEnergy();
   return f;

@@ -132,8 +132,6 @@ private:
   void updateSourceRate();
   /// The Dirichlet pressure of the surface particles (mps.surface_condition), owned and ghost.
   void setSurfacePressure();
-  /// tau of the density term of eq. (8) and of the collision rate (CaseConfig::densityTimeScale).
-  double densityTimeScale() const;
   void correct();
   /// Step 7: particle shifting of the fluid (mps.shifting > 0), on the step's neighbour list.
   void shiftParticles();
@@ -142,7 +140,8 @@ private:
   void keepUnclampedCorrection();
   double particleMass() const; ///< rho l0^3; rho l0^2 (per metre of breadth) in 2D
   EnergyBudget reduceEnergy() const; ///< the step's terms and the energy at its end, over all ranks
-  StepFigures reduceFigures(double wall_clamps) const;
+  /// The step's figures over all ranks; `wall_clamps` and `floating_rows` (PPE rows pinned) are this rank's.
+  StepFigures reduceFigures(double wall_clamps, double floating_rows) const;
   void rememberStepStart();
   /// A fluid speed above this times sqrt(g L) (L the largest tank side) stops the run: no
   /// sloshing flow comes near it (a free fall the tank's height reaches sqrt(2 g H)), a blow-up does.
@@ -156,7 +155,7 @@ private:
   /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
   /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
   void chooseNextDt(double max_velocity);
-  /// time.dt, and with time.courant > 0 at most calmStepLimit (core/model_choices.hpp).
+  /// time.dt, and with time.courant > 0 at most CaseConfig::calmStep().
   double largestDt() const;
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
