@@ -101,6 +101,11 @@ def fmt(v, metric):
     return f"{100 * v:+.2f} %"
 
 
+def middle(replicates, of):
+    """The middle of a summary figure over the replicates (the upper one of an even count)."""
+    return sorted(of(summary) for _, _, summary in replicates)[len(replicates) // 2]
+
+
 def study_table(label, values, rows, metric_names, parameter):
     """The markdown table and the figures (a dict) of a study."""
     lines = [f"| {label} | runs | fluid | steps (median) | wall s (median) | collisions / particle-step | "
@@ -111,9 +116,9 @@ def study_table(label, values, rows, metric_names, parameter):
         if not ok:
             lines.append(f"| {v:g} | 0 | - | - | - | - | " + " | ".join("-" for _ in metric_names) + " |")
             continue
-        steps = sorted(s["steps"] for _, _, s in ok)[len(ok) // 2]
-        wall = sorted(s["wall_time_s"] for _, _, s in ok)[len(ok) // 2]
-        coll = sorted(s["collisions"] / max(1, s["fluid_particles"] * s["steps"]) for _, _, s in ok)[len(ok) // 2]
+        steps = middle(ok, lambda s: s["steps"])
+        wall = middle(ok, lambda s: s["wall_time_s"])
+        coll = middle(ok, lambda s: s["collisions"] / max(1, s["fluid_particles"] * s["steps"]))
         cells = []
         for m in metric_names:
             med, lo, hi = cv.median_and_interval([vals.get(m) for _, vals, _ in ok])
@@ -207,14 +212,7 @@ def plot_spread(figures, label, title, png):
         ax.errorbar(x, y, yerr=[lo, hi], fmt="o-", capsize=3, label=m)
     ax.axhspan(-3, 3, color="0.9", zorder=0, label="+-3 %")
     ax.set_xscale("log")
-    ax.set_xlabel(label)
-    ax.set_ylabel("difference from the finest run (% of it; errors in %: points)")
-    ax.set_title(title, fontsize=9)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
-    plt.close(fig)
+    save(plt, fig, ax, label, "difference from the finest run (% of it; errors in %: points)", title, png)
 
 
 def plot(figures, label, title, png):
@@ -239,8 +237,13 @@ def plot(figures, label, title, png):
         ref = ax.get_ylim()[1] / 3
         for p, style in ((1, "k--"), (2, "k:")):
             ax.loglog([h0, h1], [ref, ref * (h1 / h0) ** p], style, label=f"slope {p}")
-    ax.set_xlabel(label)
-    ax.set_ylabel("|error| (relative, or s, deg, m)")
+    save(plt, fig, ax, label, "|error| (relative, or s, deg, m)", title, png)
+
+
+def save(plt, fig, ax, xlabel, ylabel, title, png):
+    """Labels, grid and legend of a study's plot, written to png."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7, ncol=2)

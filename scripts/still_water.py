@@ -18,6 +18,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpslosh_py import metrics, readers  # noqa: E402
+from mpslosh_py.theory import hydrostatic_pressure  # noqa: E402
 
 
 def still_water(run, t0, t1, probe):
@@ -27,7 +28,7 @@ def still_water(run, t0, t1, probe):
     g = config["gravity"]
     box = config["fluid"]["box"]
     depth = box[5] - box[2]
-    expected = rho * g * (box[5] - config["probes"][probe][2])
+    expected = hydrostatic_pressure(config, probe)
     t, p = probes["time"], probes[probe]
     inside = (t > t0) & (t <= t1 + 1e-9)
     q = p[inside]

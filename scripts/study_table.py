@@ -20,8 +20,11 @@ With --order NAME the observed order of convergence of that column between succe
 """
 import argparse
 import json
-import math
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mpslosh_py import convergence  # noqa: E402
 
 
 def spacing_of(run):
@@ -108,15 +111,10 @@ def row_of(run):
 
 
 def observed_orders(rows, column):
-    """p between successive rows (coarsest first) of the named value."""
-    out = []
-    for (h1, v1), (h2, v2) in zip(rows, rows[1:]):
-        e1, e2 = v1.get(column), v2.get(column)
-        if e1 is None or e2 is None or e1 == 0 or e2 == 0 or h1 == h2:
-            out.append((h1, h2, None))
-            continue
-        out.append((h1, h2, math.log(abs(e1) / abs(e2)) / math.log(h1 / h2)))
-    return out
+    """(l0, next l0, p) between successive rows (coarsest first) of the named value."""
+    h = [spacing for spacing, _ in rows]
+    p = convergence.successive_orders(h, [values.get(column) for _, values in rows])
+    return list(zip(h, h[1:], p))
 
 
 def main():

@@ -13,8 +13,8 @@ import os
 
 import numpy as np
 
-from . import metrics as mx
 from . import readers
+from .theory import hydrostatic_pressure
 
 # The families and what each metric is measured against (the table's legend).
 REFERENCES = {
@@ -41,9 +41,7 @@ def family_of(case):
 def hydrostatic_metrics(run, window=(0.1, None), probe="P"):
     """Still water: the probe's first sample and its mean over the window against rho g (d - z)."""
     probes, _, config = readers.read_run(run)
-    rho, g = config["fluid"]["density"], config["gravity"]
-    top = config["fluid"]["box"][5]
-    expected = rho * g * (top - config["probes"][probe][2])
+    expected = hydrostatic_pressure(config, probe)
     t, p = probes["time"], probes[probe]
     t1 = window[1] if window[1] is not None else t[-1]
     inside = (t > window[0]) & (t <= t1 + 1e-9)

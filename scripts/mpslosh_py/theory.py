@@ -4,6 +4,11 @@ import math
 import numpy as np
 
 
+def hydrostatic_pressure(config, probe):
+    """rho g (d - z) at a probe of a resolved case (case_resolved.yaml), d the top of the fluid box."""
+    return config["fluid"]["density"] * config["gravity"] * (config["fluid"]["box"][5] - config["probes"][probe][2])
+
+
 def natural_frequency(n, length, depth, g=9.81):
     """omega_n of the n-th sloshing mode along the length: omega_n^2 = g k_n tanh(k_n h), k_n = n pi / L."""
     k = n * math.pi / length
