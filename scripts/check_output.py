@@ -175,7 +175,7 @@ def check_restart(args):
     dx = float(np.max(np.abs(a["position"] - c["position"])))
     print(f"restart {args.ranks} -> 1 rank: max probe difference {dp:.4f} Pa, max position difference {dx:.3e} m")
     checks.append((f"{args.ranks} -> 1 rank: probes within {args.tolerance_pa} Pa", dp <= args.tolerance_pa, f"{dp}"))
-    checks.append(("2 -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
+    checks.append((f"{args.ranks} -> 1 rank: same particles", np.array_equal(a["id"], c["id"]), ""))
     summary = read_summary(split)
     if args.expect_repartition:
         checks.append(("the restarted part repartitions", summary["repartitions"] > repartitions_at_half,

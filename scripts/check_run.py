@@ -8,6 +8,11 @@
       runs the case on 1, 2 and 3 ranks (oversubscribed) with the same options and checks every
       probe sample of 2 and 3 ranks within --pa-tolerance (default 1 Pa) of the 1-rank run's,
       and the same particle counts.
+      --rank-list 1,2,3,4 sets the rank counts (the first is the reference).
+  check_run.py retry --exe build/mpslosh --case cases/dam_break_coarse.yaml --ranks 4 --out DIR --run-options "..."
+      a run whose steps repartition and fail (dt too long, repartition every step): a step that
+      repartitioned is taken again at half its dt, and the run must complete with nothing lost
+      (the retry must restore the owner map the particles were saved under).
   check_run.py reference --exe build/mpslosh --case cases/sway_kanglee_coarse.yaml --out DIR
           --reference tests/data/X_probes.csv --run-options "-time_end 0.3"
       runs the case and compares every probe sample with the stored
@@ -389,11 +394,12 @@ def check_errors(args):
 
 
 def check_rank_invariance(args):
-    """The case on 1, 2 and 3 ranks (the extra options given to each): every probe sample within
-    --pa-tolerance of the 1-rank run's, the same sample count and particle counts, nothing lost."""
+    """The case on each of --rank-list's rank counts (the extra options given to each): every probe
+    sample within --pa-tolerance of the first count's run, the same sample and particle counts."""
     runs = {}
     checks = []
-    for ranks in (1, 2, 3):
+    rank_counts = [int(n) for n in args.rank_list.split(",")]
+    for ranks in rank_counts:
         out = os.path.join(args.out, f"np{ranks}")
         os.makedirs(out, exist_ok=True)
         result = run(argparse.Namespace(**{**vars(args), "ranks": ranks}), [args.case, "-output_dir", out] + args.extra,
@@ -401,10 +407,10 @@ def check_rank_invariance(args):
         checks.append((f"{ranks} rank(s): run exits 0", result.returncode == 0, result.stderr[-300:]))
         if result.returncode == 0:
             runs[ranks] = (probe_columns(out), read_summary(out))
-    if 1 not in runs:
+    if rank_counts[0] not in runs:
         return checks
-    reference, summary = runs[1]
-    for ranks in (2, 3):
+    reference, summary = runs[rank_counts[0]]
+    for ranks in rank_counts[1:]:
         if ranks not in runs:
             continue
         mine, mine_summary = runs[ranks]
@@ -417,13 +423,43 @@ def check_rank_invariance(args):
             for t, a, b in zip(reference["time"], reference[name], mine[name]):
                 if abs(a - b) > worst:
                     worst, where = abs(a - b), f"{name} at t = {t:.6f} s"
-        print(f"ranks: {ranks} ranks against 1: largest probe difference {worst:.4f} Pa ({where}); "
+        print(f"ranks: {ranks} ranks against {rank_counts[0]}: largest probe difference {worst:.4f} Pa ({where}); "
               f"repartitions {mine_summary['repartitions']}")
-        checks.append((f"{ranks} ranks: probes within {args.pa_tolerance} Pa of 1 rank's", same_rows and worst <= args.pa_tolerance,
+        checks.append((f"{ranks} ranks: probes within {args.pa_tolerance} Pa of {rank_counts[0]} rank(s)", same_rows and worst <= args.pa_tolerance,
                        f"{worst:.4f} Pa at {where}"))
         for key in ("fluid_particles", "wall_particles", "particles_lost"):
-            checks.append((f"{ranks} ranks: {key} as on 1 rank", mine_summary[key] == summary[key],
+            checks.append((f"{ranks} ranks: {key} as on {rank_counts[0]} rank(s)", mine_summary[key] == summary[key],
                            f"{mine_summary[key]} vs {summary[key]}"))
+    return checks
+
+
+def step_numbers(text, marker):
+    """The step numbers of the run's lines "step N..." that contain marker."""
+    steps = set()
+    for line in text.splitlines():
+        words = line.replace("mpslosh: warning:", "").replace(",", " ").split()
+        if marker in line and len(words) > 1 and words[0] == "step" and words[1].isdigit():
+            steps.add(int(words[1]))
+    return steps
+
+
+def check_retry_after_repartition(args):
+    """A step that repartitioned and failed is taken again: the run completes, nothing lost."""
+    out = os.path.join(args.out, f"np{args.ranks}")
+    result = run(args, [args.case, "-output_dir", out] + args.extra, timeout=900)
+    text = result.stdout + result.stderr
+    retried = step_numbers(text, "taking the step again")
+    repartitioned = step_numbers(text, "repartitioned")
+    both = sorted(retried & repartitioned)
+    said = [line for line in result.stderr.splitlines() if line.startswith("mpslosh:")] or [""]
+    checks = [(f"{args.ranks} ranks: run exits 0", result.returncode == 0, said[-1][:300]),
+              ("a step that repartitioned was taken again", bool(both),
+               f"retried steps {sorted(retried)[:8]}, of them repartitioned {both[:8]}")]
+    if result.returncode == 0:
+        s = read_summary(out)
+        checks.append(("completed with no particle lost", s["completed"] and s["particles_lost"] == 0,
+                       f"completed {s['completed']}, lost {s['particles_lost']}, retries {s['step_retries']}, "
+                       f"repartitions {s['repartitions']}"))
     return checks
 
 
@@ -538,7 +574,7 @@ def check_stress(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("mode", choices=["hydrostatic", "dtchange", "choices", "errors", "reference", "peak", "energy", "stress",
-                                         "ranks"])
+                                         "ranks", "retry"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -548,6 +584,7 @@ def main():
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--tolerance", type=float, default=0.03)
     parser.add_argument("--first-tolerance", type=float, default=0.04)
+    parser.add_argument("--rank-list", default="1,2,3", help="ranks: the rank counts, the first the reference")
     parser.add_argument("--pa-tolerance", type=float, default=1.0, help="ranks: largest probe difference (Pa)")
     parser.add_argument("--depth", type=float, default=0.25)
     parser.add_argument("--z", type=float, default=0.0575)
@@ -556,7 +593,8 @@ def main():
     args = parser.parse_args()
     args.extra = args.run_options.split()
     modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "choices": check_model_choices, "errors": check_errors, "reference": check_reference, "peak": check_peak,
-             "energy": check_energy, "stress": check_stress, "ranks": check_rank_invariance}
+             "energy": check_energy, "stress": check_stress, "ranks": check_rank_invariance,
+             "retry": check_retry_after_repartition}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

@@ -182,6 +182,9 @@ double TimeStepper::retryWithHalfStep() {
   m_dt_origin_time = m_time; // the halved dt counts from here
   m_dt_origin_step = m_step;
   m_dt_hold_until_step = m_step + kRetryHoldSteps;
+  // the failed step may have repartitioned: the restored particles belong to the owner map
+  // they were saved under, and the next migration may reach neighbour ranks only
+  m_balancer.adopt(start.cell_owner, start.partitions, start.last_partition_step);
   return m_dt;
 }
 

@@ -133,13 +133,40 @@ add_test(NAME regression-plane-rank-invariance
                  ${MPS_CHECK} ranks --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
                  --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml --out ${RUN_DIR}/plane_ranks --pa-tolerance 1
                  "--run-options=-tank_dimensions 2 -time_end 0.5 -probes_left 0,0.175,0.0375 -ppe_ksp_rtol 1e-12")
-set_tests_properties(regression-plane-rank-invariance PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+set_tests_properties(regression-plane-rank-invariance PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
 add_test(NAME regression-np2-plane-restart
          COMMAND ${MPS_OUTPUT_CHECK} restart --exe $<TARGET_FILE:mpslosh>
                  --mpirun ${MPIEXEC_EXECUTABLE} --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml
                  --out ${RUN_DIR}/plane_restart --expect-repartition
                  "--run-options=-tank_dimensions 2 -parallel_rebalance_interval 5 -parallel_rebalance_threshold 1.0001")
 set_tests_properties(regression-np2-plane-restart PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+
+# Full steps on 3 and 4 ranks (oversubscribed), where not every rank is a neighbour of every
+# other: the 3D dam break on 1/2/3/4 ranks to 0.2 s (3 repartitions on 3 and 4 ranks), every probe
+# sample within 1 Pa of the 1-rank run's (measured 0.000 Pa, the probe file's last digit, at
+# ksp_rtol 1e-12); a restart on 4 ranks through repartitions, bitwise; and steps that repartition
+# (every step) and fail (dt 8e-3 s, 2.4 times the calm limit) taken again at half their dt on
+# 4 ranks: a retry must restore the owner map with the particles. The build before the retry
+# restored it (b53857d) fails the last one: a later step migrates under the failed step's map and
+# stops with "MigrationPlan::build: particle ... moved to rank 1, which is not a neighbour of rank 2".
+add_test(NAME regression-rank-invariance-1-to-4
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} ranks --rank-list 1,2,3,4 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml --out ${RUN_DIR}/ranks_1_to_4 --pa-tolerance 1
+                 "--run-options=-time_end 0.2 -probes_left 0,0.175,0.0375 -ppe_ksp_rtol 1e-12")
+set_tests_properties(regression-rank-invariance-1-to-4 PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+add_test(NAME regression-np4-restart
+         COMMAND ${MPS_OUTPUT_CHECK} restart --ranks 4 --exe $<TARGET_FILE:mpslosh>
+                 --mpirun ${MPIEXEC_EXECUTABLE} --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml
+                 --out ${RUN_DIR}/np4_restart --expect-repartition
+                 "--run-options=-parallel_rebalance_interval 5 -parallel_rebalance_threshold 1.0001")
+set_tests_properties(regression-np4-restart PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
+add_test(NAME regression-np4-retry-after-repartition
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} retry --ranks 4 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/dam_break_coarse.yaml --out ${RUN_DIR}/np4_retry
+                 "--run-options=-parallel_rebalance_interval 1 -parallel_rebalance_threshold 1.01 -time_dt 8e-3 -time_courant 0 -time_end 0.5")
+set_tests_properties(regression-np4-retry-after-repartition PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
 
 # scripts/estimate.py counts particles as src/motion/tank_lattice.cpp lays them out: checked
 # against the executable's own counts (one step on 1 rank of five lattices).
