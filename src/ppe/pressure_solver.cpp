@@ -14,6 +14,14 @@ namespace mps {
 
 namespace {
 
+/// theta of the strong couplings that join a cluster to the surface (pressure_solver.hpp): a
+/// cluster joined by weaker ones only would take up to 1/theta times the pressure its
+/// right-hand side needs. On a still lattice at re = 2.1 l0 the weakest coupling, at 2 l0, is
+/// 0.045 of the strongest (at l0): every lattice coupling stays strong; next to a pair at l0, one
+/// beyond 2.077 l0 is weak. At the paper's 4.01 l0 the lattice's couplings beyond 3.89 l0 are
+/// weak next to those at l0, but every row of the water reaches the surface through strong ones.
+constexpr double kStrongCoupling = 0.01;
+
 /// BoomerAMG settings that suit 3D particle Laplacians (docs/performance.md); set only where
 /// the user gave none, so every one stays overridable.
 const char *const kHypreDefaults[][2] = {
@@ -187,7 +195,7 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
     const std::size_t i = m_row_particle[r];
     const std::size_t first = out.columns.size(), first_off = out.off_columns.size();
     double diagonal = surface[i] ? m_identity_scale : 0.0;
-    bool anchored = surface[i] != 0;
+    double largest = 0.0, largest_to_surface = 0.0; // couplings, for the strong ones
     if (!surface[i])
       for (std::int64_t k = neighbors.begin(i); k < neighbors.end(i); ++k) {
         const std::size_t j = neighbors.index[k];
@@ -197,8 +205,9 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
         if (r2 >= re2) continue;
         const double a = scale * weight(std::sqrt(r2));
         diagonal += a;
+        largest = std::max(largest, a);
         if (surface[j]) {
-          anchored = true;
+          largest_to_surface = std::max(largest_to_surface, a);
           continue;
         }
         const std::int64_t column = row_of[j];
@@ -217,25 +226,32 @@ void PressureSolver::emitRows(const ParticleSet &particles, const NeighborRows &
             static_cast<PetscInt>(out.off_columns.size() - first_off));
     out.offset.push_back(static_cast<PetscInt>(out.columns.size()));
     out.off_offset.push_back(static_cast<PetscInt>(out.off_columns.size()));
-    out.anchored.push_back(anchored || out.off_columns.size() > first_off);
+    const double strong = kStrongCoupling * largest;
+    out.strong.push_back(strong);
+    // another rank's couplings anchor whatever their strength: that side is not seen from here
+    out.anchored.push_back(surface[i] != 0 || (largest_to_surface > 0 && largest_to_surface >= strong) ||
+                           out.off_columns.size() > first_off);
   }
 }
 
 std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows) const {
   const std::int64_t count = static_cast<std::int64_t>(rows.anchored.size());
   rows.pinned.assign(count, 0);
-  // breadth-first from every anchored row over the local couplings: what it does not reach floats
+  // breadth-first from every anchored row over the local couplings that are strong for the row
+  // reached (a_cr = a_rc: the weights are symmetric): what it does not reach floats
   std::vector<char> reached(rows.anchored.begin(), rows.anchored.end());
   std::vector<PetscInt> queue;
   for (std::int64_t r = 0; r < count; ++r)
     if (rows.anchored[r]) queue.push_back(static_cast<PetscInt>(r));
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const PetscInt r = queue[head];
-    for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
-      if (!reached[rows.columns[k]]) {
-        reached[rows.columns[k]] = 1;
-        queue.push_back(rows.columns[k]);
+    for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k) {
+      const PetscInt c = rows.columns[k];
+      if (!reached[c] && -rows.values[k] >= rows.strong[c] && c != r) {
+        reached[c] = 1;
+        queue.push_back(c);
       }
+    }
   }
   std::int64_t floating = 0;
   for (std::int64_t r = 0; r < count; ++r) {
@@ -245,6 +261,12 @@ std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows) const {
     for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
       rows.values[k] = rows.columns[k] == r ? m_identity_scale : 0.0;
   }
+  if (floating == 0) return 0;
+  // a row reached keeps its weak couplings to a held cluster in its diagonal only (P = 0 there)
+  for (std::int64_t r = 0; r < count; ++r)
+    if (!rows.pinned[r])
+      for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k)
+        if (rows.pinned[rows.columns[k]]) rows.values[k] = 0.0;
   return floating;
 }
 
@@ -252,6 +274,7 @@ void PressureSolver::LocalRows::clear() {
   offset.assign(1, 0);
   off_offset.assign(1, 0);
   anchored.clear();
+  strong.clear();
   columns.clear();
   values.clear();
   off_columns.clear();

@@ -16,7 +16,14 @@
 // particles around it) would make the matrix singular: its pressure is fixed only up to a
 // constant, and its right-hand side seldom sums to zero, so CG diverges or BoomerAMG cannot be
 // set up. Such a cluster, found within one rank's rows, is held at P = 0 as a free surface is
-// (pinFloatingClusters); one that spans ranks is not found.
+// (pinFloatingClusters); one that spans ranks is not found. "Reaches" counts strong couplings
+// only, in algebraic multigrid's sense (Ruge & Stueben 1987, "Algebraic multigrid", in
+// Multigrid Methods, SIAM, section 4.1: j strongly influences i if a_ij >= theta max_k a_ik),
+// with theta = kStrongCoupling: a film of two particles climbing a wall, which reaches the water
+// only through one pair at 2.098 l0 (W = 0.001 against 4 inside the film), is near-singular, and
+// its solution there was 1.4e7 Pa (SPHERIC in 2D with shifting, t = 3.235 s); a drop pressed
+// against a wall whose one strong link to the water was 0.002 of its strongest took 2.5e5 Pa. The couplings of
+// the rows around a held cluster to it move to their diagonals (P = 0 there): symmetric still.
 //
 // Solver: KSP with options prefix "ppe_", default CG + hypre BoomerAMG with HMIS coarsening,
 // ext+i interpolation, P_max 4, one aggressive level, strong threshold 0.5, l1-Gauss-Seidel
@@ -111,7 +118,8 @@ private:
     /// per row: a surface row, or one with a surface neighbour (its diagonal exceeds the sum of
     /// its couplings), or one coupled to another rank's rows: any of them anchors its cluster
     std::vector<char> anchored;
-    std::vector<char> pinned; ///< per row: held at P = 0 by pinFloatingClusters
+    std::vector<PetscScalar> strong; ///< per row: the smallest coupling that counts as strong
+    std::vector<char> pinned;        ///< per row: held at P = 0 by pinFloatingClusters
     void clear();
   };
   /// The local rows of eq. (6) with coefficient scale W(r) over `neighbors`.
@@ -119,10 +127,10 @@ private:
                 LocalRows &out) const;
   PetscErrorCode createMatrix(LocalRows &rows, Mat &matrix);
   static void sortRow(PetscInt *columns, PetscScalar *values, PetscInt count);
-  /// Rewrites the rows of every cluster of `rows` (rows joined by their local couplings) that no
-  /// anchored row reaches into scaled identity rows (P = 0) and marks them in `rows.pinned`.
-  /// Returns their number. The couplings inside such a cluster all vanish together, so the
-  /// matrix stays symmetric.
+  /// Rewrites the rows of every cluster of `rows` (rows joined by their strong local couplings)
+  /// that no anchored row reaches into scaled identity rows (P = 0) and marks them in
+  /// `rows.pinned`; the other rows' (weak) couplings to them are set to 0, so that the matrix stays
+  /// symmetric. Returns their number.
   std::int64_t pinFloatingClusters(LocalRows &rows) const;
   PetscErrorCode assembleMatrix(const ParticleSet &particles, const NeighborList &lists);
   PetscErrorCode solveSystem(ParticleSet &particles, const std::vector<double> &rhs, bool relayout, bool reuse,

@@ -189,6 +189,53 @@ void setHalfLayerPressure(StillTank &tank, const Vec3 &hydrostatic) {
 }
 } // namespace
 
+TEST_CASE("a cluster that reaches the water through weak couplings only is held at P = 0, the matrix symmetric",
+          "[ppe]") {
+  // still water, and a 2 x 2 x 2 clump flagged interior straight above the surface layer's
+  // particle s nearest the middle of the tank (away from the dry walls), 4.005 l0 from it
+  // (re = 4.01 l0): its one coupling to the water, W(4.005 l0) = 0.00125, is 4e-4 of its
+  // couplings at l0 inside the clump (3.01). Its right-hand side then set the clump's pressure to
+  // about 1/0.00125 times what it needs (-36 kPa at 4.0 l0 here). With s a surface particle the clump
+  // was anchored by it; with s flagged interior it was reached through it. Either way it is held
+  // at P = 0 now, and s's coupling to it moves to s's diagonal.
+  for (const bool s_is_surface : {true, false}) {
+    StillTank tank;
+    const double l0 = tank.config.spacing, rho = 1000, g = 9.81;
+    const std::size_t water = tank.particles.ownedCount();
+    const Vec3 middle{0.5 * tank.config.tank_size.x, 0.5 * tank.config.tank_size.y, 0.1};
+    std::size_t s = 0;
+    for (std::size_t i = 0; i < water; ++i)
+      if (tank.particles.isFluid(i) && norm(tank.particles.position()[i] - middle) < norm(tank.particles.position()[s] - middle))
+        s = i;
+    const Vec3 top = tank.particles.position()[s];
+    GlobalId id = static_cast<GlobalId>(water);
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i)
+          tank.particles.addOwned({top.x + i * l0, top.y + j * l0, top.z + (4.005 + k) * l0}, ParticleKind::Fluid, id++);
+    buildNeighborList(tank.particles.position(), tank.particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, tank.list);
+    test::classifyAll(tank.particles, tank.ops, tank.list, tank.config.tank_size);
+    for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) tank.particles.surface()[c] = 0;
+    tank.particles.surface()[s] = s_is_surface ? 1 : 0;
+
+    const Communicator comm(PETSC_COMM_WORLD);
+    PressureSolver solver(comm, tank.ops);
+    solver.numberRows(tank.particles, tank.list);
+    std::vector<double> rhs = knownShareRhs(tank, {0, 0, -rho * g}, false);
+    for (std::size_t c = water; c < rhs.size(); ++c) rhs[c] = 1e3 * static_cast<double>(c - water + 1);
+    const PressureSolveReport report = solver.solve(tank.particles, tank.list, rhs);
+    INFO("s a surface particle: " << s_is_surface);
+    CHECK(report.floating_rows == 8);
+    for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) CHECK(tank.particles.pressure()[c] == 0.0);
+    Mat aij;
+    REQUIRE(MatConvert(solver.matrix(), MATAIJ, MAT_INITIAL_MATRIX, &aij) == 0);
+    PetscBool symmetric = PETSC_FALSE;
+    REQUIRE(MatIsSymmetric(aij, 1e-10, &symmetric) == 0);
+    CHECK(symmetric == PETSC_TRUE);
+    MatDestroy(&aij);
+  }
+}
+
 TEST_CASE("the mixed source of eq. 8, and its density term on compression only", "[ppe]") {
   const double rho = 1000, gamma = 0.01, tau = 1e-3, n0 = 20.0;
   const MixedSource both{rho, gamma, tau, n0, false}, compression{rho, gamma, tau, n0, true};
