@@ -45,7 +45,7 @@ import numpy as np
 from mpslosh_py import plots
 from mpslosh_py.metrics import (DRY_WINDOW_S, best_lag, crests_against, envelope_rms_difference, fit_harmonics, gridded_running_mean,
                                 offset_before, peak_summary, period_peaks, rms_at_points, rms_difference, running_mean,
-                                upward_crossing_period)
+                                trapezoid, upward_crossing_period)
 from mpslosh_py.readers import (SPHERIC_IMPACTS, VALIDATION_DIR, bouscasse_reference, excitation_omega, read_run,
                                 spheric_reference)
 from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
@@ -81,7 +81,7 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     means = [p[m][bins == b].mean() for b in np.unique(bins)]
     tr, mid = ref["midline"][:, 0], ref["midline"][:, 1]
     mr = (tr >= t_imp - before) & (tr <= t_imp + after)
-    impulse, impulse_ref = float(np.trapz(p[m], t[m])), float(np.trapz(mid[mr], tr[mr]))
+    impulse, impulse_ref = trapezoid(p[m], t[m]), trapezoid(mid[mr], tr[mr])
     # The sensor's zero drifts: dry before each impact (DRY_WINDOW_S; the run reads 0 there) it reads +26, -61,
     # -104 and -167 Pa before impacts 1-4. Taken as an offset over the impulse window, it is 10-30 %
     # of impacts 2-4's measured impulses; the corrected error is given beside the raw one.

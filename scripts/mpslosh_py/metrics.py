@@ -9,6 +9,12 @@ BIN = 0.005  # s, the averaging bin of the RMS differences and the step of the l
 
 # ---------------------------------------------------------------- peaks per period
 
+def trapezoid(y, x):
+    """The trapezoidal integral of y over x: NumPy 2's np.trapezoid, or np.trapz before it (removed in 2.0)."""
+    integrate = getattr(np, "trapezoid", None) or np.trapz
+    return float(integrate(y, x))
+
+
 def period_maxima(t, y, period, start=0.0):
     """(window start, time, value) of the largest sample of every complete window
     [start + k period, start + (k + 1) period); windows without samples are left out."""

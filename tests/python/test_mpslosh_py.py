@@ -601,6 +601,21 @@ def test_convergence_orders_and_run_metrics():
 
 # ---------------------------------------------------------------- lattice stability
 
+def test_trapezoid_integrates_linear_exactly():
+    x = np.linspace(0.0, 2.0, 7)
+    assert near(metrics.trapezoid(3.0 * x + 1.0, x), 8.0, 1e-12)
+
+
+def test_dam_break_front_is_the_furthest_fluid_near_the_bottom():
+    from mpslosh_py import convergence as cv
+    x = np.array([0.10, 0.45, 0.52, 0.70])
+    z = np.array([0.01, 0.015, 0.05, 0.019])  # the third is a splash above the band
+    assert cv.dam_break_front(x, z, 0.02) == 0.70
+    assert cv.dam_break_front(x, z, 0.012) == 0.10
+    assert math.isnan(cv.dam_break_front(x, z, 0.001))
+    assert cv.family_of("dam_break_coarse") == "dam_break"
+
+
 def test_lattice_stability_of_pair_repulsions():
     import lattice_stability as lattice
     # nearest neighbours only, f = 1: the layers above and below push with f/r each, 2 in all
