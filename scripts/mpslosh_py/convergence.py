@@ -24,7 +24,13 @@ REFERENCES = {
     "roll_spheric10": "SPHERIC Test 10 experiment (Souto-Iglesias et al. 2011), Sensor 1",
     "surge_faltinsen2000": "Faltinsen et al. 2000, measured elevation (digitised)",
     "shallow_bouscasse2013": "Bouscasse et al. 2013, Series 5, measured elevation (digitised)",
+    "dam_break": "the shallow-water (Ritter 1892) front, x = a + 2 sqrt(g H) t on a dry bed: an upper bound "
+                 "(front_speed: the mean front speed since t = 0 over Ritter's, minus 1); positions and the "
+                 "column's height at the left wall as values",
 }
+
+# dam break: the times (s) at which the front and the column are read from the field output
+DAM_BREAK_TIMES = (0.10, 0.20, 0.30)
 
 
 def family_of(case):
@@ -32,6 +38,8 @@ def family_of(case):
     name = case[:-len("_coarse")] if case.endswith("_coarse") else case
     if name.startswith("hydrostatic"):
         return "hydrostatic"
+    if name.startswith("dam_break"):
+        return "dam_break"
     for family in REFERENCES:
         if name.startswith(family):
             return family
@@ -46,6 +54,36 @@ def hydrostatic_metrics(run, window=(0.1, None), probe="P"):
     t1 = window[1] if window[1] is not None else t[-1]
     inside = (t > window[0]) & (t <= t1 + 1e-9)
     return {"first_step": float(p[0] / expected - 1), "mean": float(p[inside].mean() / expected - 1)}
+
+
+def dam_break_front(x, z, band):
+    """The surge front of one field output: the largest x of the fluid particles below z = band."""
+    low = z < band
+    return float(x[low].max()) if low.any() else float("nan")
+
+
+def dam_break_metrics(run, times=DAM_BREAK_TIMES):
+    """The dam break's front and column from the field output (output.every): at each time, the
+    front x_f (largest x of the fluid within 0.02 m of the bottom, plus l0 / 2: a particle's
+    centre is half a spacing inside the water) against Ritter's a + 2 sqrt(g H) t, and the column's
+    height at the left wall (highest fluid within 0.02 m of x = 0, plus l0 / 2)."""
+    _, summary, config = readers.read_run(run)
+    box = config["fluid"]["box"]
+    a, height = box[3] - box[0], box[5] - box[2]
+    g, half = config.get("gravity", 9.81), 0.5 * summary["spacing"]
+    rows = readers.fields_index(run)
+    out = {}
+    for t in times:
+        row = min(rows, key=lambda r: abs(float(r["time"]) - t))
+        if abs(float(row["time"]) - t) > 0.5e-2:
+            raise SystemExit(f"{run}: no field output within 5 ms of t = {t} s (run with -output_every 0.01)")
+        fluid = readers.output_fields(run, row)[0]
+        front = dam_break_front(fluid[:, 0], fluid[:, 2], 0.02) + half
+        column = float(fluid[fluid[:, 0] < 0.02, 2].max()) + half
+        out[f"front_speed_{t:.2f}s"] = (front - a) / (2 * math.sqrt(g * height) * t) - 1
+        out[f"front_{t:.2f}s_m"] = front
+        out[f"column_{t:.2f}s_m"] = column
+    return out
 
 
 def is_value(metric):
@@ -105,6 +143,8 @@ def run_metrics(run):
     family = family_of(summary["case"])
     if family == "hydrostatic":
         values = hydrostatic_metrics(run)
+    elif family == "dam_break":
+        values = dam_break_metrics(run)
     else:
         path = os.path.join(run, "validation.json")
         if not os.path.exists(path):
