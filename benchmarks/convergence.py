@@ -219,7 +219,13 @@ def plot(figures, label, title, png):
     plt = plots.pyplot()
     fig, ax = plt.subplots(figsize=(7, 5))
     for m, pts in figures["metrics"].items():
-        if cv.is_value(m):
+        if cv.is_value(m):  # no reference: its change from the finest run's value
+            done = [p for p in pts if p["median"] is not None]
+            finest = min(done, key=lambda p: p["value"]) if done else None
+            coarser = [p for p in done if finest and p is not finest and p["median"] != finest["median"]]
+            if len(coarser) >= 2:
+                ax.loglog([p["value"] for p in coarser], [abs(p["median"] - finest["median"]) for p in coarser], "s--",
+                          label=f"{m}: change from the finest")
             continue
         keep = [p for p in pts if p["median"] not in (None, 0)]
         h = [p["value"] for p in keep]

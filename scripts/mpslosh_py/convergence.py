@@ -30,7 +30,7 @@ REFERENCES = {
 }
 
 # dam break: the times (s) at which the front and the column are read from the field output
-DAM_BREAK_TIMES = (0.10, 0.20, 0.30)
+DAM_BREAK_TIMES = (0.10, 0.15, 0.20)  # before the front reaches the far wall (0.8 m at about 0.29 s)
 
 
 def family_of(case):
@@ -88,7 +88,8 @@ def dam_break_metrics(run, times=DAM_BREAK_TIMES):
 
 def is_value(metric):
     """Metrics that are values of the run, not errors: studied by their differences only."""
-    return metric.endswith(".mean_amplitude") or metric.startswith("energy.")
+    return (metric.endswith(".mean_amplitude") or metric.startswith("energy.")
+            or (metric.startswith(("front_", "column_")) and metric.endswith("_m")))
 
 
 def validated_metrics(family, m):
