@@ -13,6 +13,7 @@ find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(nlohmann_json 3.2 REQUIRED)
 
 # Every module gets the same warnings; each module's CMakeLists states its links,
 # which are the only dependencies it may have (see ARCHITECTURE.md).

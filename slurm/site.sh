@@ -104,8 +104,17 @@ mpslosh_launch() {
   return "$status"
 }
 
-# mpslosh_summary_value DIR KEY: a number or boolean of DIR/summary.json (empty if none)
+# mpslosh_summary_value DIR KEY: a number or boolean of DIR/summary.json as JSON writes it (empty
+# if none, or if the file is no JSON); read with Python's json module
 mpslosh_summary_value() {
   [ -f "$1/summary.json" ] || return 0
-  sed -n "s/^ *\"$2\": *\([^,]*\),\{0,1\}$/\1/p" "$1/summary.json" | head -n 1
+  python3 - "$1/summary.json" "$2" <<'PY' 2>/dev/null || true
+import json, sys
+try:
+    value = json.load(open(sys.argv[1])).get(sys.argv[2])
+except ValueError:
+    value = None
+if value is not None and not isinstance(value, (dict, list)):
+    print(json.dumps(value))
+PY
 }

@@ -2,6 +2,8 @@
 
 #include "config/case_config.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -509,35 +511,26 @@ std::string escapeBars(const std::string &s) {
   return out;
 }
 
-// ---------------------------------------------------------------- JSON
+// ---------------------------------------------------------------- JSON (nlohmann/json)
 
-std::string jsonString(const std::string &text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+nlohmann::ordered_json jsonValue(const KeyValue &value) {
+  return std::visit([](const auto &v) { return nlohmann::ordered_json(v); }, value);
 }
 
-std::string jsonValue(const KeyValue &value) {
-  if (const auto *v = std::get_if<std::string>(&value)) return jsonString(*v);
-  if (const auto *v = std::get_if<std::vector<std::string>>(&value)) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < v->size(); ++i) out += (i ? ", " : "") + jsonString((*v)[i]);
-    return out + "]";
-  }
-  return formatValue(value); // numbers, true/false, lists of numbers: YAML flow style is JSON
-}
-
-std::string jsonObject(const CaseKey &k) {
-  std::string choices;
-  for (const Choice &c : k.choices) choices += (choices.empty() ? "" : ", ") + jsonString(c.name);
-  return "{\"key\": " + jsonString(k.name) + ", \"flat\": " + jsonString(k.flatName()) +
-         ", \"type\": " + jsonString(typeText(k)) + ", \"unit\": " + jsonString(k.unit) +
-         ", \"default\": " + (k.fallback ? jsonValue(*k.fallback) : "null") +
-         ", \"default_text\": " + jsonString(defaultText(k)) + ", \"range\": " + jsonString(k.range.text()) +
-         ", \"choices\": [" + choices + "], \"meaning\": " + jsonString(meaningText(k)) + "}";
+nlohmann::ordered_json jsonObject(const CaseKey &k) {
+  nlohmann::ordered_json choices = nlohmann::ordered_json::array();
+  for (const Choice &c : k.choices) choices.push_back(c.name);
+  nlohmann::ordered_json o;
+  o["key"] = k.name;
+  o["flat"] = k.flatName();
+  o["type"] = typeText(k);
+  o["unit"] = k.unit;
+  o["default"] = k.fallback ? jsonValue(*k.fallback) : nlohmann::ordered_json();
+  o["default_text"] = defaultText(k);
+  o["range"] = k.range.text();
+  o["choices"] = choices;
+  o["meaning"] = meaningText(k);
+  return o;
 }
 
 } // namespace
@@ -671,7 +664,8 @@ std::string caseKeysMarkdown() {
 std::string caseKeysJson() {
   std::string out = "[\n";
   const auto &keys = caseKeys();
-  for (std::size_t i = 0; i < keys.size(); ++i) out += "  " + jsonObject(keys[i]) + (i + 1 < keys.size() ? ",\n" : "\n");
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    out += "  " + jsonObject(keys[i]).dump() + (i + 1 < keys.size() ? ",\n" : "\n"); // one key a line
   return out + "]\n";
 }
 

@@ -11,6 +11,7 @@
 #include "solver/time_stepper.hpp"
 
 #include <mpi.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
 
@@ -51,13 +52,12 @@ int removeEarlierRun(const std::string &dir) {
 std::string earlierRunProblem(const std::string &dir) {
   std::ifstream in(dir + "/summary.json");
   if (!in) return "";
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
+  // a summary that is no JSON (cut short by a full disk) still marks the folder as a run's
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
   std::string at;
-  const std::size_t t = s.find("\"simulated_time\":");
-  if (t != std::string::npos) at = " at t = " + std::to_string(std::strtod(s.c_str() + t + 17, nullptr)) + " s";
-  if (s.find("\"completed\": false") != std::string::npos)
+  if (s.is_object() && s.contains("simulated_time") && s["simulated_time"].is_number())
+    at = " at t = " + std::to_string(s["simulated_time"].get<double>()) + " s";
+  if (s.is_object() && s.contains("completed") && s["completed"] == false)
     return "output folder '" + dir + "' holds a run stopped" + at + " (summary.json); continue it with -restart " +
            dir + ", or give -force to start afresh";
   return "output folder '" + dir + "' holds a finished run" + at + " (summary.json); give -force to replace it, " +
@@ -306,60 +306,59 @@ constexpr int kStepRetries = 3;
 /// summary.json's layout: 1 with "format_version" (before it the file carried none).
 constexpr int kSummaryFormat = 1;
 
-/// summary.json's text (rank 0).
+/// summary.json's text (rank 0): a JSON object in a fixed key order, written by nlohmann/json (a
+/// case name is escaped as JSON needs; a figure that is not finite is written as null).
 std::string summaryText(const CaseConfig &config, const Communicator &comm, const TimeStepper &stepper,
                         const RunStatistics &stats, const RunTotals &totals, std::int64_t lost, double peak_rss,
                         const std::vector<double> &stage_seconds) {
   const double particle_steps = static_cast<double>(totals.fluid) * std::max<long>(1, stats.steps);
-  std::ostringstream out;
-  out.precision(10);
-  out << "{\n"
-      << "  \"format_version\": " << kSummaryFormat << ",\n"
-      << "  \"case\": \"" << config.case_name << "\",\n"
-      << "  \"ranks\": " << comm.size() << ",\n"
-      << "  \"fluid_particles\": " << totals.fluid << ",\n"
-      << "  \"wall_particles\": " << totals.wall + totals.dummy << ",\n"
-      << "  \"wall_pressure_particles\": " << totals.wall << ",\n"
-      << "  \"dummy_particles\": " << totals.dummy << ",\n"
-      << "  \"dimensions\": " << config.dimensions << ",\n"
-      << "  \"spacing\": " << config.spacing << ",\n"
-      << "  \"dt\": " << config.dt << ",\n"
-      << "  \"dt_min\": " << (stats.steps > 0 ? stats.min_dt : config.dt) << ",\n"
-      << "  \"steps\": " << stats.steps << ",\n"
-      << "  \"completed\": " << (totals.completed ? "true" : "false") << ",\n"
-      << "  \"simulated_time\": " << stepper.time() << ",\n"
-      << "  \"wall_time_s\": " << totals.wall_time << ",\n"
-      << "  \"us_per_particle_step\": " << totals.wall_time / particle_steps * 1e6 << ",\n"
-      << "  \"ksp_iterations_mean\": " << stats.kspIterationsMean() << ",\n"
-      << "  \"ksp_iterations_max\": " << stats.ksp_iterations_max << ",\n"
-      << "  \"particles_lost\": " << lost << ",\n"
-      << "  \"wall_clamps\": " << stats.wall_clamps << ",\n"
-      << "  \"collisions\": " << stats.collisions << ",\n"
-      << "  \"ppe_floating_rows\": " << stats.floating_rows << ",\n"
-      << "  \"max_velocity\": " << stats.max_velocity << ",\n"
-      << "  \"max_courant\": " << stats.max_courant << ",\n"
-      << "  \"min_number_density_ratio\": " << stats.min_density_ratio << ",\n"
-      << "  \"max_number_density_ratio\": " << stats.max_density_ratio << ",\n"
-      << "  \"mean_number_density_ratio_first_step\": " << stats.first_mean_density_ratio << ",\n"
-      << "  \"mean_number_density_ratio_last_step\": " << stats.last_mean_density_ratio << ",\n"
-      << "  \"ghost_particles_mean\": " << totals.ghosts_mean << ",\n"
-      << "  \"imbalance_max_over_mean\": " << totals.imbalance_mean << ",\n"
-      << "  \"repartitions\": " << stepper.repartitions() << ",\n"
-      << "  \"neighbor_list_rebuilds\": " << stepper.listRebuilds() << ",\n"
-      << "  \"step_retries\": " << totals.step_retries << ",\n";
+  nlohmann::ordered_json s;
+  s["format_version"] = kSummaryFormat;
+  s["case"] = config.case_name;
+  s["ranks"] = comm.size();
+  s["fluid_particles"] = totals.fluid;
+  s["wall_particles"] = totals.wall + totals.dummy;
+  s["wall_pressure_particles"] = totals.wall;
+  s["dummy_particles"] = totals.dummy;
+  s["dimensions"] = config.dimensions;
+  s["spacing"] = config.spacing;
+  s["dt"] = config.dt;
+  s["dt_min"] = stats.steps > 0 ? stats.min_dt : config.dt;
+  s["steps"] = stats.steps;
+  s["completed"] = totals.completed;
+  s["simulated_time"] = stepper.time();
+  s["wall_time_s"] = totals.wall_time;
+  s["us_per_particle_step"] = totals.wall_time / particle_steps * 1e6;
+  s["ksp_iterations_mean"] = stats.kspIterationsMean();
+  s["ksp_iterations_max"] = stats.ksp_iterations_max;
+  s["particles_lost"] = lost;
+  s["wall_clamps"] = stats.wall_clamps;
+  s["collisions"] = stats.collisions;
+  s["ppe_floating_rows"] = stats.floating_rows;
+  s["max_velocity"] = stats.max_velocity;
+  s["max_courant"] = stats.max_courant;
+  s["min_number_density_ratio"] = stats.min_density_ratio;
+  s["max_number_density_ratio"] = stats.max_density_ratio;
+  s["mean_number_density_ratio_first_step"] = stats.first_mean_density_ratio;
+  s["mean_number_density_ratio_last_step"] = stats.last_mean_density_ratio;
+  s["ghost_particles_mean"] = totals.ghosts_mean;
+  s["imbalance_max_over_mean"] = totals.imbalance_mean;
+  s["repartitions"] = stepper.repartitions();
+  s["neighbor_list_rebuilds"] = stepper.listRebuilds();
+  s["step_retries"] = totals.step_retries;
   if (config.energy_budget) {
     const std::vector<SeriesColumn> names = energyColumns();
     const std::vector<double> row = energyRow(totals.energy, totals.energy_initial);
-    out << "  \"energy_budget\": {\"initial_J\": " << totals.energy_initial;
-    for (std::size_t c = 0; c < names.size(); ++c) out << ", \"" << names[c].name << "\": " << row[c];
-    out << "},\n";
+    nlohmann::ordered_json energy;
+    energy["initial_J"] = totals.energy_initial;
+    for (std::size_t c = 0; c < names.size(); ++c) energy[names[c].name] = row[c];
+    s["energy_budget"] = energy;
   }
-  out      << "  \"peak_rss_mb_max_rank\": " << peak_rss << ",\n"
-      << "  \"stage_seconds_max_rank\": {";
-  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-    out << (s ? ", " : "") << "\"" << StageTimers::name(static_cast<Stage>(s)) << "\": " << stage_seconds[s];
-  out << "}\n}\n";
-  return out.str();
+  s["peak_rss_mb_max_rank"] = peak_rss;
+  nlohmann::ordered_json stages;
+  for (int k = 0; k < static_cast<int>(Stage::Count); ++k) stages[StageTimers::name(static_cast<Stage>(k))] = stage_seconds[k];
+  s["stage_seconds_max_rank"] = stages;
+  return s.dump(2) + "\n";
 }
 
 /// Writes summary.json (collective: every rank throws if rank 0 cannot write it).
