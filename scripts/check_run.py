@@ -13,6 +13,9 @@
       a run whose steps repartition and fail (dt too long, repartition every step): a step that
       repartitioned is taken again at half its dt, and the run must complete with nothing lost
       (the retry must restore the owner map the particles were saved under).
+  check_run.py dryrun --exe build/mpslosh --case cases/sway_kanglee_coarse.yaml --ranks 2 --out DIR
+      -dry_run prints one JSON object whose particle counts equal those of a one-step run's
+      summary.json, whose per-rank counts add up to them, and writes no file.
   check_run.py reference --exe build/mpslosh --case cases/sway_kanglee_coarse.yaml --out DIR
           --reference tests/data/X_probes.csv --run-options "-time_end 0.3"
       runs the case and compares every probe sample with the stored
@@ -463,6 +466,32 @@ def check_retry_after_repartition(args):
     return checks
 
 
+def check_dry_run(args):
+    """-dry_run's counts against a one-step run of the same case; no output folder written."""
+    dry_dir = os.path.join(args.out, "dry")
+    result = run(args, [args.case, "-dry_run", "-output_dir", dry_dir] + args.extra, timeout=600, force=False)
+    checks = [("-dry_run exits 0", result.returncode == 0, result.stderr.strip()[-300:])]
+    try:
+        layout = json.loads(result.stdout)
+    except ValueError:
+        return checks + [("-dry_run prints one JSON object", False, result.stdout[:300])]
+    checks.append(("-dry_run writes no file", not os.path.exists(dry_dir), dry_dir))
+    step_dir = os.path.join(args.out, "one_step")
+    r = run(args, [args.case, "-output_dir", step_dir, "-time_end", "1e-4", "-time_dt", "1e-4"] + args.extra, timeout=600)
+    if r.returncode != 0:
+        return checks + [("a one-step run exits 0", False, r.stderr.strip()[-300:])]
+    summary = read_summary(step_dir)
+    for key in ("fluid_particles", "wall_particles", "wall_pressure_particles", "dummy_particles", "ranks"):
+        checks.append((f"{key} as the run's summary.json", layout.get(key) == summary[key], f"{layout.get(key)} vs {summary[key]}"))
+    per_rank = layout.get("per_rank", [])
+    checks.append(("one per_rank entry a rank", len(per_rank) == args.ranks, str(len(per_rank))))
+    for kind, key in (("fluid", "fluid_particles"), ("dummy", "dummy_particles")):
+        total = sum(r[kind] for r in per_rank)
+        checks.append((f"per-rank {kind} counts add up", total == layout.get(key), f"{total} vs {layout.get(key)}"))
+    checks.append(("every rank has ghosts", all(r["ghosts"] > 0 for r in per_rank) or args.ranks == 1, str(per_rank)))
+    return checks
+
+
 def check_reference(args):
     os.makedirs(args.out, exist_ok=True)
     meta = json.load(open(os.path.splitext(args.reference)[0] + ".json"))
@@ -574,7 +603,7 @@ def check_stress(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("mode", choices=["hydrostatic", "dtchange", "choices", "errors", "reference", "peak", "energy", "stress",
-                                         "ranks", "retry"])
+                                         "ranks", "retry", "dryrun"])
     parser.add_argument("--reference", default=None)
     parser.add_argument("--run-options", default="", help="extra options of the run, e.g. '-time_end 0.3'")
     parser.add_argument("--exe", required=True)
@@ -594,7 +623,7 @@ def main():
     args.extra = args.run_options.split()
     modes = {"hydrostatic": check_hydrostatic, "dtchange": check_dt_change, "choices": check_model_choices, "errors": check_errors, "reference": check_reference, "peak": check_peak,
              "energy": check_energy, "stress": check_stress, "ranks": check_rank_invariance,
-             "retry": check_retry_after_repartition}
+             "retry": check_retry_after_repartition, "dryrun": check_dry_run}
     checks = modes[args.mode](args)
     for name, ok, detail in checks:
         print(f"{'PASS' if ok else 'FAIL'}: {name} ({detail})")

@@ -260,6 +260,7 @@ void checkMps(const MpsParameters &m) {
 void readCommandLine(const OptionReader &in, CaseConfig &c) {
   c.restart = in.string("restart", "");
   c.force = in.has("force");
+  c.dry_run = in.has("dry_run");
 }
 
 /// An ordered map of the resolved values: section -> key -> value, or key -> {member: value}.

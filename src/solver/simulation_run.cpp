@@ -641,7 +641,51 @@ void SimulationRun::checkpoint(const char *why) {
 
 } // namespace
 
+/// -dry_run: the case set up as a run would be (lattice, partition, ghosts, neighbour rows, free
+/// surface) without a step or a file; rank 0 prints one JSON object to standard output: the
+/// particle counts under summary.json's names, per rank the owned particles by kind and the
+/// ghosts, the lattice's box and the memory estimate.
+void dryRun(const CaseConfig &config, const Communicator &comm) {
+  TimeStepper stepper(config, comm);
+  stepper.evaluateSurface();
+  const ParticleSet &particles = stepper.particles();
+  const std::vector<double> mine{static_cast<double>(particles.countOwned(ParticleKind::Fluid)),
+                                 static_cast<double>(particles.countOwned(ParticleKind::Wall)),
+                                 static_cast<double>(particles.countOwned(ParticleKind::Dummy)),
+                                 static_cast<double>(particles.ghostCount())};
+  std::vector<double> all(mine.size() * static_cast<std::size_t>(comm.size()));
+  MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), static_cast<int>(mine.size()),
+             MPI_DOUBLE, 0, comm.raw());
+  const MemoryEstimate memory = estimateMemory(config, comm);
+  const std::int64_t fluid = stepper.globalCount(ParticleKind::Fluid), wall = stepper.globalCount(ParticleKind::Wall),
+                     dummy = stepper.globalCount(ParticleKind::Dummy);
+  if (!comm.isRoot()) return;
+  nlohmann::ordered_json out;
+  out["case"] = config.case_name;
+  out["ranks"] = comm.size();
+  out["dimensions"] = config.dimensions;
+  out["spacing"] = config.spacing;
+  out["fluid_particles"] = fluid;
+  out["wall_particles"] = wall + dummy;
+  out["wall_pressure_particles"] = wall;
+  out["dummy_particles"] = dummy;
+  const Vec3 lo = stepper.lattice().boundsLow(), hi = stepper.lattice().boundsHigh();
+  out["lattice_box_m"] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
+  nlohmann::ordered_json per_rank = nlohmann::ordered_json::array();
+  for (int r = 0; r < comm.size(); ++r) {
+    const double *v = all.data() + 4 * r;
+    per_rank.push_back({{"rank", r}, {"fluid", static_cast<std::int64_t>(v[0])}, {"wall", static_cast<std::int64_t>(v[1])},
+                        {"dummy", static_cast<std::int64_t>(v[2])}, {"ghosts", static_cast<std::int64_t>(v[3])}});
+  }
+  out["per_rank"] = per_rank;
+  out["memory_estimate_mb_per_rank"] = memory.needed_mb;
+  out["memory_available_mb_per_rank"] = memory.available_mb;
+  std::fputs((out.dump(2) + "\n").c_str(), stdout);
+  std::fflush(stdout);
+}
+
 void runSimulation(const CaseConfig &config, const Communicator &comm) {
+  if (config.dry_run) return dryRun(config, comm);
   refuseIfTooLarge(config, comm);
   prepareOutputFolder(config, comm);
   SimulationRun run(config, comm);

@@ -168,6 +168,14 @@ add_test(NAME regression-np4-retry-after-repartition
                  "--run-options=-parallel_rebalance_interval 1 -parallel_rebalance_threshold 1.01 -time_dt 8e-3 -time_courant 0 -time_end 0.5")
 set_tests_properties(regression-np4-retry-after-repartition PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 600)
 
+# -dry_run: the case set up without a step or a file; its JSON counts equal a one-step run's
+# summary.json (3 ranks) and its per-rank counts add up.
+add_test(NAME regression-dry-run
+         COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
+                 ${MPS_CHECK} dryrun --ranks 3 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/sway_kanglee_coarse.yaml --out ${RUN_DIR}/dry_run)
+set_tests_properties(regression-dry-run PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 300)
+
 # scripts/estimate.py counts particles as src/motion/tank_lattice.cpp lays them out: checked
 # against the executable's own counts (one step on 1 rank of five lattices).
 add_test(NAME regression-estimate-counts
