@@ -342,6 +342,7 @@ def check_errors(args):
         ("motion file ends before the run", short + ["-motion_file", motion["short_motion"]],
          "ends at t = 0.003 s, before time.end = 0.005 s"),
         ("diverged solver", short + ["-ppe_ksp_max_it", "1", "-ppe_ksp_rtol", "1e-14"], "did not converge"),
+        ("bad pressure-solver choice", short + ["-ppe_amg_stencil", "medium"], "-ppe_amg_stencil must be narrow or wide"),
         ("time.courant beyond the halo's reach", short + ["-time_courant", "0.3"],
          "more than the 0.225 l0 the halo reaches with particles.skin 0.5"),
         ("a step that fails saves the step before it", failing + ["-time_dt", "0.02"],

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -247,6 +248,20 @@ void readSolverOptions(const OptionReader &in, CaseConfig &c) {
   for (const auto &[name, value] : in.allOptions())
     if (name.size() > prefix.size() && lower(name.substr(0, prefix.size())) == prefix)
       c.solver_options.push_back({name.substr(prefix.size()), value});
+  // mpslosh's own ppe_ options (PressureSolver registers them for -help): a bad value is the
+  // case's error, found here on every rank alike, not a PETSc failure in the solver's set-up
+  for (const SolverOption &o : c.solver_options) {
+    const std::string name = lower(o.name);
+    if (name == "mat_type") require(o.value == "aij" || o.value == "hypre", "-ppe_mat_type must be aij or hypre, got '" + o.value + "'");
+    if (name == "amg_stencil")
+      require(o.value == "narrow" || o.value == "wide", "-ppe_amg_stencil must be narrow or wide, got '" + o.value + "'");
+    if (name == "setup_every") {
+      char *end = nullptr;
+      const long every = std::strtol(o.value.c_str(), &end, 10);
+      require(!o.value.empty() && *end == '\0' && every >= 1,
+              "-ppe_setup_every must be a whole number of at least 1, got '" + o.value + "'");
+    }
+  }
 }
 
 /// Checks between mps keys (each key's own range is the key table's).

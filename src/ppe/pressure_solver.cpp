@@ -93,22 +93,22 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(KSPSetInitialGuessNonzero(m_ksp, PETSC_TRUE));
   for (const auto &option : kHypreDefaults) PetscCall(setDefaultOption(option[0], option[1]));
   PetscCall(KSPSetFromOptions(m_ksp));
-  char matrix_type[64] = "aij";
-  PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-mat_type", matrix_type, sizeof matrix_type, nullptr));
-  m_matrix_type = matrix_type;
-  PetscCheck(m_matrix_type == MATHYPRE || m_matrix_type == MATAIJ, m_comm.raw(), PETSC_ERR_ARG_WRONG,
-             "-ppe_mat_type must be hypre or aij");
   PetscCall(PetscLogEventRegister("PPEAssembly", MAT_CLASSID, &m_assembly_event));
-  char stencil[16] = "narrow";
-  PetscCall(PetscOptionsGetString(nullptr, "ppe_", "-amg_stencil", stencil, sizeof stencil, nullptr));
-  PetscCheck(std::string(stencil) == "wide" || std::string(stencil) == "narrow", m_comm.raw(), PETSC_ERR_ARG_WRONG,
-             "-ppe_amg_stencil must be wide or narrow");
+  // mpslosh's own ppe_ options, registered so that -help lists them with their defaults
+  const char *const matrix_types[] = {MATAIJ, MATHYPRE};
+  const char *const stencils[] = {"narrow", "wide"};
+  PetscInt matrix_type = 0, stencil = 0, setup_every = 1;
+  PetscOptionsBegin(m_comm.raw(), "ppe_", "mpslosh pressure solver (eq. 8)", nullptr);
+  PetscCall(PetscOptionsEList("-mat_type", "the PPE matrix: PETSc AIJ from this rank's rows without a copy, or hypre IJ",
+                              nullptr, matrix_types, 2, matrix_types[0], &matrix_type, nullptr));
+  PetscCall(PetscOptionsEList("-amg_stencil", "BoomerAMG built on eq. (6) at the gradient radius (narrow) or on the "
+                              "matrix itself (wide)", nullptr, stencils, 2, stencils[0], &stencil, nullptr));
+  PetscCall(PetscOptionsInt("-setup_every", "keep the AMG set-up for this many solves while no rank's rows change",
+                            nullptr, setup_every, &setup_every, nullptr));
+  PetscOptionsEnd();
+  m_matrix_type = matrix_types[matrix_type];
   // at re_laplacian = re_gradient the narrow operator is the matrix itself: no second one
-  m_amg_narrow = std::string(stencil) == "narrow" &&
-                 m_operators.laplacianWeight().re > m_operators.gradientWeight().re * (1 + 1e-12);
-  PetscInt setup_every = 1;
-  PetscBool set = PETSC_FALSE;
-  PetscCall(PetscOptionsGetInt(nullptr, "ppe_", "-setup_every", &setup_every, &set));
+  m_amg_narrow = stencil == 0 && m_operators.laplacianWeight().re > m_operators.gradientWeight().re * (1 + 1e-12);
   PetscCheck(setup_every >= 1, m_comm.raw(), PETSC_ERR_ARG_OUTOFRANGE, "-ppe_setup_every must be at least 1");
   m_setup_every = static_cast<int>(setup_every);
   PetscFunctionReturn(0);
