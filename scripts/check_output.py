@@ -43,7 +43,7 @@ import numpy as np
 from mpslosh_py.readers import checkpoint_particles, fields_index, output_fields, probe_matrix, read_summary
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_mpi_yield_when_idle="1")
 NUMBER_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", "8"): np.int64,
                 ("Int", "4"): np.int32, ("UChar", "1"): np.uint8}
 

@@ -9,7 +9,7 @@ target_include_directories(mps_test_main PUBLIC ${CATCH2_INCLUDE_DIR})
 target_link_libraries(mps_test_main PUBLIC MPI::MPI_CXX PkgConfig::PETSc mps_warnings)
 
 set(MPS_MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
-set(MPS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+set(MPS_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 
 add_subdirectory(unit)
 add_subdirectory(mpi)
