@@ -3,6 +3,7 @@
 
 usage: scripts/estimate.py CASE.yaml [-section_key value ...] [--ranks N [N ...]] [--max-time H]
        scripts/estimate.py CASE.yaml --counts-json        (the particle counts only, as JSON)
+       scripts/estimate.py CASE.yaml --ranks 2 16 --json  (the prediction per rank count, summary.json's names)
        scripts/estimate.py --calibrate RUN_DIR [RUN_DIR ...] > figures.txt   (fit the figures from runs)
        scripts/estimate.py CASE.yaml --figures figures.txt ...   (estimate with those figures)
        scripts/estimate.py --check RUN_DIR [RUN_DIR ...]   (predicted against measured for runs)
@@ -237,6 +238,20 @@ def estimate(o, ranks, m=MEASURED):
             "checkpoints_kept_gb": checkpoint_gb * int(o["output_checkpoint_keep"])}
 
 
+def predictions(o, ranks):
+    """The estimate for each rank count under summary.json's names (and a few of its own)."""
+    out = []
+    for p in ranks:
+        e = estimate(o, p)
+        c = e["counts"]
+        out.append({"case": o["case_name"], "ranks": p, "fluid_particles": c["fluid"],
+                    "wall_particles": c["wall"] + c["dummy"], "wall_pressure_particles": c["wall"],
+                    "dummy_particles": c["dummy"], "steps": e["steps"], "wall_time_s": e["run_s"],
+                    "peak_rss_mb_max_rank": e["rss_mb"], "ghosts_per_rank": e["ghosts_per_rank"],
+                    "step_s": e["step_s"], "efficiency": e["efficiency"]})
+    return out
+
+
 def clock(seconds):
     s = int(math.ceil(seconds))
     d, s = divmod(s, 86400)
@@ -391,6 +406,8 @@ def main():
     parser.add_argument("--time-margin", type=float, default=1.5, help="factor on the estimated run time (default 1.5)")
     parser.add_argument("--stop-margin", type=float, default=300.0, help="MPSLOSH_STOP_MARGIN, s (default 300)")
     parser.add_argument("--counts-json", action="store_true", help="print the particle counts as JSON and exit")
+    parser.add_argument("--json", action="store_true", help="print the prediction for each --ranks as JSON, under "
+                        "summary.json's names (fluid_particles, wall_time_s, peak_rss_mb_max_rank, ...)")
     parser.add_argument("--figures", metavar="JSON", help="measured figures replacing MEASURED's: the last line of "
                         "--calibrate, e.g. from short runs on the cluster itself (a file, or the JSON text)")
     parser.add_argument("--calibrate", nargs="+", metavar="RUN_DIR", help="fit the measured figures from runs")
@@ -411,6 +428,9 @@ def main():
     o = read_case(args.case, overrides)
     if args.counts_json:
         print(json.dumps(count_particles(o)))
+        return 0
+    if args.json:
+        print(json.dumps(predictions(o, args.ranks), indent=2))
         return 0
     report(o, args)
     return 0
