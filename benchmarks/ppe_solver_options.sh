@@ -45,9 +45,10 @@ for r in $(seq "$repeat"); do
       -output_every 0 -output_dir "$out" -force -log_view $scheme ${variants[$name]} > "$out.log" 2>&1
     stage=$(awk '/^ *[0-9]+: *Pressure:/ {print $3}' "$out.log")
     # solves and preconditioner applications in this run (a restart's summary counts all steps):
-    # CG applies it once per iteration and once at the start
+    # PETSc's CG applies it once per iteration and twice more a solve (checked: PCApply / solves - 2
+    # equals summary.json's ksp_iterations_mean, 10.8, on 5 steps of the first run)
     steps_run=$(awk '/^KSPSolve / {print $2; exit}' "$out.log")
-    iters=$(awk -v n="$steps_run" '/^PCApply / {printf "%.2f", $2 / n - 1; exit}' "$out.log")
+    iters=$(awk -v n="$steps_run" '/^PCApply / {printf "%.2f", $2 / n - 2; exit}' "$out.log")
     echo "$name $r $stage $iters $steps_run" >> "$work/results.txt"
   done
 done
