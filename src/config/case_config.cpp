@@ -250,11 +250,18 @@ void readSolverOptions(const OptionReader &in, CaseConfig &c) {
       c.solver_options.push_back({name.substr(prefix.size()), value});
   // mpslosh's own ppe_ options (PressureSolver registers them for -help): a bad value is the
   // case's error, found here on every rank alike, not a PETSc failure in the solver's set-up
+  auto requireChoice = [](const SolverOption &o, const auto &choices) {
+    std::string listed;
+    for (const char *choice : choices) {
+      if (o.value == choice) return;
+      listed += (listed.empty() ? "" : " or ") + std::string(choice);
+    }
+    throw ConfigError("-ppe_" + o.name + " must be " + listed + ", got '" + o.value + "'");
+  };
   for (const SolverOption &o : c.solver_options) {
     const std::string name = lower(o.name);
-    if (name == "mat_type") require(o.value == "aij" || o.value == "hypre", "-ppe_mat_type must be aij or hypre, got '" + o.value + "'");
-    if (name == "amg_stencil")
-      require(o.value == "narrow" || o.value == "wide", "-ppe_amg_stencil must be narrow or wide, got '" + o.value + "'");
+    if (name == "mat_type") requireChoice(o, kPpeMatrixTypes);
+    if (name == "amg_stencil") requireChoice(o, kPpeAmgStencils);
     if (name == "setup_every") {
       char *end = nullptr;
       const long every = std::strtol(o.value.c_str(), &end, 10);

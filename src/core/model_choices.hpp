@@ -126,6 +126,11 @@ struct SolverOption {
   std::string value;
 };
 
+/// mpslosh's own choice options of the pressure solver (-ppe_mat_type, -ppe_amg_stencil), the
+/// default first: PressureSolver registers them with PETSc, the case reader checks a given value.
+inline constexpr const char *kPpeMatrixTypes[] = {"aij", "hypre"};
+inline constexpr const char *kPpeAmgStencils[] = {"narrow", "wide"};
+
 /// The pressure solver's options after set-up (PressureSolver::settings()), for case_resolved.yaml.
 struct SolverSettings {
   std::vector<SolverOption> in_effect;

@@ -95,18 +95,17 @@ PetscErrorCode PressureSolver::createSolver() {
   PetscCall(KSPSetFromOptions(m_ksp));
   PetscCall(PetscLogEventRegister("PPEAssembly", MAT_CLASSID, &m_assembly_event));
   // mpslosh's own ppe_ options, registered so that -help lists them with their defaults
-  const char *const matrix_types[] = {MATAIJ, MATHYPRE};
-  const char *const stencils[] = {"narrow", "wide"};
+  // (the choices' lists are core/model_choices.hpp's, MATAIJ and MATHYPRE by name)
   PetscInt matrix_type = 0, stencil = 0, setup_every = 1;
   PetscOptionsBegin(m_comm.raw(), "ppe_", "mpslosh pressure solver (eq. 8)", nullptr);
   PetscCall(PetscOptionsEList("-mat_type", "the PPE matrix: PETSc AIJ from this rank's rows without a copy, or hypre IJ",
-                              nullptr, matrix_types, 2, matrix_types[0], &matrix_type, nullptr));
+                              nullptr, kPpeMatrixTypes, 2, kPpeMatrixTypes[0], &matrix_type, nullptr));
   PetscCall(PetscOptionsEList("-amg_stencil", "BoomerAMG built on eq. (6) at the gradient radius (narrow) or on the "
-                              "matrix itself (wide)", nullptr, stencils, 2, stencils[0], &stencil, nullptr));
+                              "matrix itself (wide)", nullptr, kPpeAmgStencils, 2, kPpeAmgStencils[0], &stencil, nullptr));
   PetscCall(PetscOptionsInt("-setup_every", "keep the AMG set-up for this many solves while no rank's rows change",
                             nullptr, setup_every, &setup_every, nullptr));
   PetscOptionsEnd();
-  m_matrix_type = matrix_types[matrix_type];
+  m_matrix_type = kPpeMatrixTypes[matrix_type];
   // at re_laplacian = re_gradient the narrow operator is the matrix itself: no second one
   m_amg_narrow = stencil == 0 && m_operators.laplacianWeight().re > m_operators.gradientWeight().re * (1 + 1e-12);
   PetscCheck(setup_every >= 1, m_comm.raw(), PETSC_ERR_ARG_OUTOFRANGE, "-ppe_setup_every must be at least 1");
@@ -247,7 +246,7 @@ std::int64_t PressureSolver::pinFloatingClusters(LocalRows &rows) const {
     const PetscInt r = queue[head];
     for (PetscInt k = rows.offset[r]; k < rows.offset[r + 1]; ++k) {
       const PetscInt c = rows.columns[k];
-      if (!reached[c] && -rows.values[k] >= rows.strong[c] && c != r) {
+      if (!reached[c] && -rows.values[k] >= rows.strong[c]) { // the diagonal's c = r is reached
         reached[c] = 1;
         queue.push_back(c);
       }

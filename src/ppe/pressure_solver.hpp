@@ -115,8 +115,8 @@ private:
   struct LocalRows {
     std::vector<PetscInt> offset, columns, off_offset, off_columns;
     std::vector<PetscScalar> values, off_values;
-    /// per row: a surface row, or one with a surface neighbour (its diagonal exceeds the sum of
-    /// its couplings), or one coupled to another rank's rows: any of them anchors its cluster
+    /// per row: a surface row, or one strongly coupled to a surface neighbour, or one coupled to
+    /// another rank's rows: any of them anchors its cluster
     std::vector<char> anchored;
     std::vector<PetscScalar> strong; ///< per row: the smallest coupling that counts as strong
     std::vector<char> pinned;        ///< per row: held at P = 0 by pinFloatingClusters

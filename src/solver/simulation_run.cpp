@@ -639,8 +639,6 @@ void SimulationRun::checkpoint(const char *why) {
   }
 }
 
-} // namespace
-
 /// -dry_run: the case set up as a run would be (lattice, partition, ghosts, neighbour rows, free
 /// surface) without a step or a file; rank 0 prints one JSON object to standard output: the
 /// particle counts under summary.json's names, per rank the owned particles by kind and the
@@ -649,13 +647,13 @@ void dryRun(const CaseConfig &config, const Communicator &comm) {
   TimeStepper stepper(config, comm);
   stepper.evaluateSurface();
   const ParticleSet &particles = stepper.particles();
-  const std::vector<double> mine{static_cast<double>(particles.countOwned(ParticleKind::Fluid)),
-                                 static_cast<double>(particles.countOwned(ParticleKind::Wall)),
-                                 static_cast<double>(particles.countOwned(ParticleKind::Dummy)),
-                                 static_cast<double>(particles.ghostCount())};
-  std::vector<double> all(mine.size() * static_cast<std::size_t>(comm.size()));
-  MPI_Gather(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), static_cast<int>(mine.size()),
-             MPI_DOUBLE, 0, comm.raw());
+  const std::int64_t mine[] = {static_cast<std::int64_t>(particles.countOwned(ParticleKind::Fluid)),
+                               static_cast<std::int64_t>(particles.countOwned(ParticleKind::Wall)),
+                               static_cast<std::int64_t>(particles.countOwned(ParticleKind::Dummy)),
+                               static_cast<std::int64_t>(particles.ghostCount())};
+  constexpr int kFigures = sizeof mine / sizeof mine[0];
+  std::vector<std::int64_t> all(kFigures * static_cast<std::size_t>(comm.size()));
+  MPI_Gather(mine, kFigures, MPI_INT64_T, all.data(), kFigures, MPI_INT64_T, 0, comm.raw());
   const MemoryEstimate memory = estimateMemory(config, comm);
   const std::int64_t fluid = stepper.globalCount(ParticleKind::Fluid), wall = stepper.globalCount(ParticleKind::Wall),
                      dummy = stepper.globalCount(ParticleKind::Dummy);
@@ -673,9 +671,8 @@ void dryRun(const CaseConfig &config, const Communicator &comm) {
   out["lattice_box_m"] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
   nlohmann::ordered_json per_rank = nlohmann::ordered_json::array();
   for (int r = 0; r < comm.size(); ++r) {
-    const double *v = all.data() + 4 * r;
-    per_rank.push_back({{"rank", r}, {"fluid", static_cast<std::int64_t>(v[0])}, {"wall", static_cast<std::int64_t>(v[1])},
-                        {"dummy", static_cast<std::int64_t>(v[2])}, {"ghosts", static_cast<std::int64_t>(v[3])}});
+    const std::int64_t *v = all.data() + kFigures * r;
+    per_rank.push_back({{"rank", r}, {"fluid", v[0]}, {"wall", v[1]}, {"dummy", v[2]}, {"ghosts", v[3]}});
   }
   out["per_rank"] = per_rank;
   out["memory_estimate_mb_per_rank"] = memory.needed_mb;
@@ -683,6 +680,8 @@ void dryRun(const CaseConfig &config, const Communicator &comm) {
   std::fputs((out.dump(2) + "\n").c_str(), stdout);
   std::fflush(stdout);
 }
+
+} // namespace
 
 void runSimulation(const CaseConfig &config, const Communicator &comm) {
   if (config.dry_run) return dryRun(config, comm);
