@@ -41,6 +41,31 @@ std::vector<double> knownShareRhs(const StillTank &tank, const Vec3 &hydrostatic
                                         tank.particles.surface(), tank.list.wide, i, hydrostatic, complete_rows);
   return rhs;
 }
+/// Adds a 2 x 2 x 2 clump of fluid particles with its lowest corner at `corner`, rebuilds the
+/// lists and the free surface, and flags the clump interior. Returns the clump's first index.
+std::size_t addInteriorClump(StillTank &tank, const Vec3 &corner) {
+  const double l0 = tank.config.spacing;
+  const std::size_t first = tank.particles.ownedCount();
+  GlobalId id = static_cast<GlobalId>(first);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+        tank.particles.addOwned(corner + Vec3{i * l0, j * l0, k * l0}, ParticleKind::Fluid, id++);
+  buildNeighborList(tank.particles.position(), tank.particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, tank.list);
+  test::classifyAll(tank.particles, tank.ops, tank.list, tank.config.tank_size);
+  for (std::size_t c = first; c < tank.particles.ownedCount(); ++c) tank.particles.surface()[c] = 0;
+  return first;
+}
+
+/// The solver's matrix is symmetric (hypre's format has no symmetry check: through AIJ).
+bool isSymmetric(const PressureSolver &solver) {
+  Mat aij;
+  REQUIRE(MatConvert(solver.matrix(), MATAIJ, MAT_INITIAL_MATRIX, &aij) == 0);
+  PetscBool symmetric = PETSC_FALSE;
+  REQUIRE(MatIsSymmetric(aij, 1e-10, &symmetric) == 0);
+  MatDestroy(&aij);
+  return symmetric == PETSC_TRUE;
+}
 } // namespace
 
 TEST_CASE("the PPE matrix is symmetric with a positive diagonal", "[ppe]") {
@@ -51,11 +76,9 @@ TEST_CASE("the PPE matrix is symmetric with a positive diagonal", "[ppe]") {
   CHECK(rows == static_cast<std::int64_t>(tank.particles.countOwned(ParticleKind::Fluid) +
                                           tank.particles.countOwned(ParticleKind::Wall)));
   solver.assemble(tank.particles, tank.list);
-  Mat aij; // the solver assembles hypre's format, which has no symmetry check
+  CHECK(isSymmetric(solver));
+  Mat aij;
   REQUIRE(MatConvert(solver.matrix(), MATAIJ, MAT_INITIAL_MATRIX, &aij) == 0);
-  PetscBool symmetric = PETSC_FALSE;
-  REQUIRE(MatIsSymmetric(aij, 1e-10, &symmetric) == 0);
-  CHECK(symmetric == PETSC_TRUE);
   Vec diagonal;
   REQUIRE(MatCreateVecs(aij, &diagonal, nullptr) == 0);
   REQUIRE(MatGetDiagonal(aij, diagonal) == 0);
@@ -102,14 +125,7 @@ TEST_CASE("a cluster of interior rows that reaches no surface particle is held a
   // does not sum to zero, so that CG could not converge on it
   StillTank tank;
   const double l0 = tank.config.spacing, rho = 1000, g = 9.81;
-  const std::size_t water = tank.particles.ownedCount();
-  GlobalId id = static_cast<GlobalId>(water);
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i) tank.particles.addOwned({0.2 + i * l0, 0.1 + j * l0, 0.8 + k * l0}, ParticleKind::Fluid, id++);
-  buildNeighborList(tank.particles.position(), tank.particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, tank.list);
-  test::classifyAll(tank.particles, tank.ops, tank.list, tank.config.tank_size);
-  for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) tank.particles.surface()[c] = 0;
+  const std::size_t water = addInteriorClump(tank, {0.2, 0.1, 0.8});
 
   const Communicator comm(PETSC_COMM_WORLD);
   PressureSolver solver(comm, tank.ops);
@@ -207,15 +223,7 @@ TEST_CASE("a cluster that reaches the water through weak couplings only is held 
     for (std::size_t i = 0; i < water; ++i)
       if (tank.particles.isFluid(i) && norm(tank.particles.position()[i] - middle) < norm(tank.particles.position()[s] - middle))
         s = i;
-    const Vec3 top = tank.particles.position()[s];
-    GlobalId id = static_cast<GlobalId>(water);
-    for (int k = 0; k < 2; ++k)
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i)
-          tank.particles.addOwned({top.x + i * l0, top.y + j * l0, top.z + (4.005 + k) * l0}, ParticleKind::Fluid, id++);
-    buildNeighborList(tank.particles.position(), tank.particles.ownedCount(), 4.01 * l0, 2.1 * l0, nullptr, tank.list);
-    test::classifyAll(tank.particles, tank.ops, tank.list, tank.config.tank_size);
-    for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) tank.particles.surface()[c] = 0;
+    addInteriorClump(tank, tank.particles.position()[s] + Vec3{0, 0, 4.005 * l0});
     tank.particles.surface()[s] = s_is_surface ? 1 : 0;
 
     const Communicator comm(PETSC_COMM_WORLD);
@@ -227,12 +235,7 @@ TEST_CASE("a cluster that reaches the water through weak couplings only is held 
     INFO("s a surface particle: " << s_is_surface);
     CHECK(report.floating_rows == 8);
     for (std::size_t c = water; c < tank.particles.ownedCount(); ++c) CHECK(tank.particles.pressure()[c] == 0.0);
-    Mat aij;
-    REQUIRE(MatConvert(solver.matrix(), MATAIJ, MAT_INITIAL_MATRIX, &aij) == 0);
-    PetscBool symmetric = PETSC_FALSE;
-    REQUIRE(MatIsSymmetric(aij, 1e-10, &symmetric) == 0);
-    CHECK(symmetric == PETSC_TRUE);
-    MatDestroy(&aij);
+    CHECK(isSymmetric(solver));
   }
 }
 
