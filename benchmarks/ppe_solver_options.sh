@@ -27,6 +27,8 @@ declare -A variants=(
   [agg_nl_2]="-ppe_pc_hypre_boomeramg_agg_nl 2"
   [pmis]="-ppe_pc_hypre_boomeramg_coarsen_type PMIS"
   [P_max_2]="-ppe_pc_hypre_boomeramg_P_max 2"
+  [threshold_0.25_agg_nl_0]="-ppe_pc_hypre_boomeramg_strong_threshold 0.25 -ppe_pc_hypre_boomeramg_agg_nl 0"
+  [threshold_0.25_pmis]="-ppe_pc_hypre_boomeramg_strong_threshold 0.25 -ppe_pc_hypre_boomeramg_coarsen_type PMIS"
 )
 scheme="${SCHEME:-}"
 binary="${BINARY:-$root/build/mpslosh}"
