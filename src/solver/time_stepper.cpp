@@ -18,6 +18,19 @@ std::string at(long step, double time) {
   return s.str();
 }
 
+/// The clock's part of a checkpoint's state.
+TimeStepState clockState(const CheckpointState &state) {
+  TimeStepState clock;
+  clock.time = state.time;
+  clock.step = state.step;
+  clock.dt = state.step_dt;
+  clock.previous_dt = state.previous_dt;
+  clock.origin_time = state.dt_origin_time;
+  clock.origin_step = state.dt_origin_step;
+  clock.hold_until_step = state.dt_hold_until_step;
+  return clock;
+}
+
 } // namespace
 
 TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
@@ -33,9 +46,7 @@ TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
       m_balancer(m_decomposition, m_comm, config.balance), m_halo(m_decomposition, m_comm), m_migration(m_decomposition, m_comm),
       m_cell_grid(m_lattice.boundsLow(), m_lattice.boundsHigh(),
                   (config.mps.re_laplacian + kNeighborListSkin) * config.spacing / kNeighborBinsPerRadius),
-      m_pressure(m_comm, m_operators) {
-  m_dt = largestDt();
-  m_previous_dt = m_dt;
+      m_pressure(m_comm, m_operators), m_clock(TimeStepLimits::fromCase(config)) {
   m_energy_budget = config.energy_budget;
   m_pressure.setCompleteRows(completesRows(config.mps.surface_condition));
   createParticles();
@@ -85,7 +96,7 @@ std::int64_t TimeStepper::particlesOutsideTank() const {
 
 StepFigures TimeStepper::advance() {
   rememberStepStart();
-  m_kinematics = m_motion.at(m_time);
+  m_kinematics = m_motion.at(m_clock.time());
   {
     ScopedStage stage(m_timers, Stage::Migrate);
     migrateParticles();
@@ -134,7 +145,7 @@ StepFigures TimeStepper::advance() {
     try {
       solve = solvePressure();
     } catch (const SimulationError &e) {
-      throw SimulationError(at(m_step + 1, m_time + m_dt) + ": " + e.what());
+      throw SimulationError(at(m_clock.step() + 1, m_clock.time() + m_clock.dt()) + ": " + e.what());
     }
   }
   double clamps = 0;
@@ -144,24 +155,22 @@ StepFigures TimeStepper::advance() {
     shiftParticles();
     clamps = enforceWalls();
   }
-  ++m_step;
-  m_time = m_dt_origin_time + static_cast<double>(m_step - m_dt_origin_step) * m_dt;
-  m_previous_dt = m_dt;
+  m_clock.completeStep();
 
   StepFigures figures = reduceFigures(clamps, static_cast<double>(solve.floating_rows));
-  figures.dt = m_dt;
+  figures.dt = m_clock.dt();
   figures.ksp_iterations = solve.iterations;
   figures.ksp_residual = solve.residual_norm;
   figures.imbalance = m_imbalance;
   figures.repartitioned = m_repartitioned;
   if (figures.bad_particle >= 0)
-    throw SimulationError(at(m_step, m_time) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
+    throw SimulationError(at(m_clock.step(), m_clock.time()) + ": particle " + std::to_string(static_cast<GlobalId>(figures.bad_particle)) +
                           " has a non-finite position or velocity");
   const double limit = haloReachLimit();
   if (figures.max_displacement > limit)
-    throw SimulationError(runawayMessage(m_step, m_time, figures.max_displacement));
+    throw SimulationError(runawayMessage(m_clock.step(), m_clock.time(), figures.max_displacement));
   checkBlowUp(figures.max_velocity);
-  chooseNextDt(figures.max_velocity);
+  m_clock.chooseNext(figures.max_velocity);
   return figures;
 }
 
@@ -175,17 +184,11 @@ void TimeStepper::rememberStepStart() {
 double TimeStepper::retryWithHalfStep() {
   const CheckpointState &start = m_last_good_state;
   m_particles.copyOwnedFrom(m_last_good_particles);
-  m_time = start.time;
-  m_step = start.step;
-  m_previous_dt = start.previous_dt;
-  m_dt = 0.5 * start.step_dt;
-  m_dt_origin_time = m_time; // the halved dt counts from here
-  m_dt_origin_step = m_step;
-  m_dt_hold_until_step = m_step + kRetryHoldSteps;
+  m_clock.retryFrom(clockState(start));
   // the failed step may have repartitioned: the restored particles belong to the owner map
   // they were saved under, and the next migration may reach neighbour ranks only
   m_balancer.adopt(start.cell_owner, start.partitions, start.last_partition_step);
-  return m_dt;
+  return m_clock.dt();
 }
 
 void TimeStepper::checkBlowUp(double max_velocity) const {
@@ -194,42 +197,19 @@ void TimeStepper::checkBlowUp(double max_velocity) const {
   const double largest_side = std::max({m_config.tank_size.x, m_config.tank_size.y, m_config.tank_size.z});
   const double blow_up_speed = kBlowUpSpeedFactor * std::sqrt(m_config.gravity * largest_side);
   if (max_velocity > blow_up_speed)
-    throw UnstableFlowError(at(m_step, m_time) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
+    throw UnstableFlowError(at(m_clock.step(), m_clock.time()) + ": the fastest fluid particle moves at " + std::to_string(max_velocity) +
                             " m/s, more than " + std::to_string(kBlowUpSpeedFactor) + " sqrt(g L) = " +
                             std::to_string(blow_up_speed) + " m/s (L the largest tank side): the flow has become "
                             "unstable; reduce time.dt or time.courant, or use the default mps.gradient");
-}
-
-double TimeStepper::largestDt() const {
-  // a Courant-limited run knows no speed before its first step and reacts to the last step's
-  // speed only: the calm limit keeps a time.dt set too large from kicking the particles first
-  if (m_config.courant > 0) return std::min(m_config.dt, m_config.calmStep());
-  return m_config.dt;
-}
-
-void TimeStepper::chooseNextDt(double max_velocity) {
-  double next = largestDt();
-  if (m_config.courant > 0 && max_velocity > 0)
-    next = std::min(next, m_config.courant * m_config.spacing / max_velocity);
-  next = std::min(next, 1.25 * m_dt); // a slow rise: the speed that allowed it may come back
-  if (m_step < m_dt_hold_until_step) next = std::min(next, m_dt); // a retry's dt holds
-  const double left = m_config.time_end - m_time;
-  // land on time.end; a step that ends there up to rounding keeps its dt (no new origin)
-  if (left > 0 && left < next * (1 - 1e-9)) next = left;
-  if (next != m_dt) {
-    m_dt_origin_time = m_time;
-    m_dt_origin_step = m_step;
-    m_dt = next;
-  }
 }
 
 void TimeStepper::migrateParticles() {
   m_particles.resizeGhosts(0);
   m_imbalance = m_balancer.measureImbalance(ownedWork());
   MigrationPlan::Reach reach = MigrationPlan::Reach::Neighbors;
-  m_repartitioned = m_balancer.isDue(m_imbalance, m_step);
+  m_repartitioned = m_balancer.isDue(m_imbalance, m_clock.step());
   if (m_repartitioned) {
-    m_balancer.partition(ownedCellWork(), m_step);
+    m_balancer.partition(ownedCellWork(), m_clock.step());
     reach = MigrationPlan::Reach::AnyRank;
   }
   m_migration.build(m_particles.position(), m_particles.ownedCount(), reach);
@@ -245,59 +225,49 @@ void TimeStepper::evaluateSurface() {
 }
 
 QuasiStaticGradient TimeStepper::quasiStaticGradient() const {
-  const TankKinematics k = m_motion.at(m_time);
+  const TankKinematics k = m_motion.at(m_clock.time());
   return [this, k](const Vec3 &r) { return m_config.density * m_motion.bodyForce(k, r, Vec3{}); };
 }
 
 TankPose TimeStepper::pose() const {
-  const TankKinematics k = m_motion.at(m_time);
-  return TankPose{m_time, k.rotation, k.translation, m_motion.center(), k.euler_angles};
+  const TankKinematics k = m_motion.at(m_clock.time());
+  return TankPose{m_clock.time(), k.rotation, k.translation, m_motion.center(), k.euler_angles};
 }
 
 CheckpointState TimeStepper::checkpointState() const {
   CheckpointState state;
-  state.time = m_time;
-  state.step = m_step;
+  state.time = m_clock.time();
+  state.step = m_clock.step();
   state.partitions = m_balancer.partitions();
   state.last_partition_step = m_balancer.lastPartitionStep();
   state.cell_owner = m_decomposition.owners();
   state.spacing = m_config.spacing;
   state.dimensions = m_config.dimensions;
   state.dt = m_config.dt;
-  state.step_dt = m_dt;
-  state.dt_origin_time = m_dt_origin_time;
-  state.dt_origin_step = m_dt_origin_step;
-  state.dt_hold_until_step = m_dt_hold_until_step;
-  state.previous_dt = m_previous_dt;
+  const TimeStepState &clock = m_clock.state();
+  state.step_dt = clock.dt;
+  state.dt_origin_time = clock.origin_time;
+  state.dt_origin_step = clock.origin_step;
+  state.dt_hold_until_step = clock.hold_until_step;
+  state.previous_dt = clock.previous_dt;
   return state;
 }
 
 void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_particles = std::move(particles);
-  m_step = state.step;
-  m_time = state.time;
-  m_dt = state.step_dt;
-  m_dt_origin_time = state.dt_origin_time;
-  m_dt_origin_step = state.dt_origin_step;
-  m_dt_hold_until_step = state.dt_hold_until_step;
-  m_previous_dt = state.previous_dt;
-  if (m_dt > largestDt()) { // a restart with a smaller time.dt: it holds from here on
-    m_dt = largestDt();
-    m_dt_origin_time = m_time;
-    m_dt_origin_step = m_step;
-  }
+  m_clock.restore(clockState(state));
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
     m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step);
     return; // every rank holds exactly the particles it wrote
   }
-  m_balancer.partition(ownedCellWork(), m_step);
+  m_balancer.partition(ownedCellWork(), m_clock.step());
   m_migration.build(m_particles.position(), m_particles.ownedCount(), MigrationPlan::Reach::AnyRank);
   m_particles.forEachPersistentField([&](auto &field) { m_migration.apply(field); });
   m_particles.setOwnedCount(m_migration.ownedAfter());
   m_particles.reorderOwned(m_cell_grid.permutation(m_particles.position(), m_particles.ownedCount()));
   // the history goes on: this partition counts as one more repartition
-  m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_step);
+  m_balancer.adopt(m_decomposition.owners(), state.partitions + 1, m_clock.step());
 }
 
 double TimeStepper::ownedWork() const {
@@ -350,8 +320,8 @@ void TimeStepper::predict(const TankKinematics &kinematics) {
   m_start_velocity.assign(u.begin(), u.end()); // owned and ghosts: u^n for the viscous term
   for (std::size_t i = 0; i < owned; ++i) {
     if (!m_particles.isFluid(i)) continue;
-    u[i] += dt() * m_motion.bodyForce(kinematics, x[i], u[i]);
-    x[i] += dt() * u[i];
+    u[i] += m_clock.dt() * m_motion.bodyForce(kinematics, x[i], u[i]);
+    x[i] += m_clock.dt() * u[i];
   }
 }
 
@@ -366,10 +336,10 @@ void TimeStepper::addViscousTerm() {
   m_viscous_change.assign(owned, Vec3{});
   for (std::size_t i = 0; i < owned; ++i)
     if (m_particles.isFluid(i))
-      m_viscous_change[i] = (dt() * nu) * m_operators.laplacian(x, m_start_velocity, m_neighbors.wide, i);
+      m_viscous_change[i] = (m_clock.dt() * nu) * m_operators.laplacian(x, m_start_velocity, m_neighbors.wide, i);
   for (std::size_t i = 0; i < owned; ++i) {
     u[i] += m_viscous_change[i];
-    x[i] += dt() * m_viscous_change[i];
+    x[i] += m_clock.dt() * m_viscous_change[i];
   }
 }
 
@@ -390,13 +360,13 @@ double TimeStepper::resolveCollisions() {
                                                 m_collision_change[i]);
   m_collisions = m_comm.sum(static_cast<std::int64_t>(collisions));
   if (m_collisions == 0) return 0.0;
-  const double share = collisionShare(m_config.mps.collision_relaxation, m_dt, m_config.densityTimeScale());
+  const double share = collisionShare(m_config.mps.collision_relaxation, m_clock.dt(), m_config.densityTimeScale());
   double shift = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     m_collision_change[i] *= share;
     u[i] += m_collision_change[i];
-    x[i] += m_dt * m_collision_change[i];
-    shift = std::max(shift, m_dt * norm(m_collision_change[i]));
+    x[i] += m_clock.dt() * m_collision_change[i];
+    shift = std::max(shift, m_clock.dt() * norm(m_collision_change[i]));
   }
   m_halo.gather(x);
   m_halo.gather(u);
@@ -412,7 +382,7 @@ void TimeStepper::checkHaloReach() const {
     if (m_particles.isFluid(i)) moved = std::max(moved, norm(x[i] - m_start_position[i]));
   moved = m_comm.max(moved);
   if (!(moved <= haloReachLimit()))
-    throw SimulationError(runawayMessage(m_step + 1, m_time + m_dt, moved));
+    throw SimulationError(runawayMessage(m_clock.step() + 1, m_clock.time() + m_clock.dt(), moved));
 }
 
 double TimeStepper::haloReachLimit() const { return 0.5 * (m_config.skin * m_config.spacing - listSkin()); }
@@ -528,12 +498,12 @@ void TimeStepper::updateSourceRate() {
   const auto &u = m_particles.velocity();
   const std::size_t owned = m_particles.ownedCount();
   const double old_divergence_time =
-      oldDivergenceTime(m_config.mps.divergence_relaxation, m_previous_dt, m_dt, m_config.densityTimeScale());
+      oldDivergenceTime(m_config.mps.divergence_relaxation, m_clock.previousDt(), m_clock.dt(), m_config.densityTimeScale());
   m_source_rate.resize(m_particles.size());
   for (std::size_t i = 0; i < owned; ++i) {
     if (m_particles.isFluid(i))
       m_source_rate[i] =
-          (1.0 / old_divergence_time) * m_start_velocity[i] + (1.0 / m_dt) * (u[i] - m_start_velocity[i]);
+          (1.0 / old_divergence_time) * m_start_velocity[i] + (1.0 / m_clock.dt()) * (u[i] - m_start_velocity[i]);
     else
       m_source_rate[i] = m_motion.bodyForce(m_kinematics, x[i], Vec3{});
   }
@@ -553,7 +523,7 @@ void TimeStepper::correct() {
   if (m_energy_budget && m_config.mps.clamp_negative_pressure) keepUnclampedCorrection();
   auto &x = m_particles.position();
   auto &u = m_particles.velocity();
-  const double dt = m_dt, rho = m_config.density;
+  const double dt = m_clock.dt(), rho = m_config.density;
   std::vector<Vec3> &gradient = m_pressure_gradient;
   gradient.assign(m_particles.ownedCount(), Vec3{});
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
@@ -585,7 +555,7 @@ void TimeStepper::shiftParticles() {
     const bool surface = nearFreeSurface(kind, m_particles.surface(), m_neighbors.narrow(), i);
     const Vec3 normal = surface ? surfaceNormal(m_operators, x, kind, m_neighbors.narrow(), i, m_config.tank_size) : Vec3{};
     const Vec3 gradient = concentrationGradient(m_operators, x, kind, m_neighbors.narrow(), i, m_config.tank_size);
-    m_shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_dt, surface, normal);
+    m_shift[i] = shiftDisplacement(m_shifting, m_config.spacing, gradient, norm(u[i]), m_clock.dt(), surface, normal);
     m_shift_velocity_change[i] = shiftedVelocityChange(m_operators, x, u, kind, m_neighbors.narrow(), i, m_shift[i]);
   }
   for (std::size_t i = 0; i < owned; ++i) { // after every gradient: they read the unshifted positions
@@ -636,7 +606,7 @@ void TimeStepper::keepUnclampedCorrection() {
   m_unclamped_change.assign(m_particles.ownedCount(), Vec3{});
   for (std::size_t i = 0; i < m_particles.ownedCount(); ++i)
     if (m_particles.isFluid(i))
-      m_unclamped_change[i] = (-m_dt / m_config.density) * m_operators.pressureGradient(x, m_unclamped_pressure,
+      m_unclamped_change[i] = (-m_clock.dt() / m_config.density) * m_operators.pressureGradient(x, m_unclamped_pressure,
                                                                                           m_particles.kind(),
                                                                                           m_neighbors.narrow(), i,
                                                                                           m_dummy_gradient[i]);
@@ -658,7 +628,7 @@ EnergyBudget TimeStepper::reduceEnergy() const {
     if (!m_particles.isFluid(i)) continue;
     const Vec3 mean_velocity = 0.5 * (m_start_velocity[i] + u[i]);
     const Vec3 viscous_change = viscous ? m_viscous_change[i] : Vec3{};
-    const Vec3 pressure_change = (-m_dt / m_config.density) * m_pressure_gradient[i];
+    const Vec3 pressure_change = (-m_clock.dt() / m_config.density) * m_pressure_gradient[i];
     const Vec3 &collision_change = m_collision_change[i];
     const Vec3 &clamp_change = m_clamp_velocity_change[i];
     const Vec3 &shift_change = m_shift_velocity_change[i];

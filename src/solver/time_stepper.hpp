@@ -36,6 +36,7 @@
 #include "probes/pressure_probes.hpp"
 #include "solver/run_statistics.hpp"
 #include "solver/stage_timers.hpp"
+#include "solver/time_step_controller.hpp"
 
 #include <memory>
 
@@ -50,9 +51,9 @@ public:
   /// Throws SimulationError (on every rank) for a NaN, a too-large step or a failed solve.
   StepFigures advance();
 
-  double time() const { return m_time; }
-  bool finished() const { return m_time >= m_config.time_end - 1e-9 * m_config.dt; }
-  long step() const { return m_step; }
+  double time() const { return m_clock.time(); }
+  bool finished() const { return m_clock.finished(); }
+  long step() const { return m_clock.step(); }
   /// Steps that built the neighbour list a second time (after large collision moves).
   long listRebuilds() const { return m_list_rebuilds; }
   const ParticleSet &particles() const { return m_particles; }
@@ -88,7 +89,7 @@ public:
   const ParticleSet &lastGoodParticles() const { return m_last_good_particles; }
   const CheckpointState &lastGoodState() const { return m_last_good_state; }
   /// After a step failed (SimulationError): back to the state at its start, to take it again
-  /// with half its dt, which then holds for kRetryHoldSteps steps before the slow rise takes it
+  /// with half its dt, which then holds for TimeStepController::kRetryHoldSteps steps before the slow rise takes it
   /// back up (a time.dt that is too large would otherwise fail again within a few steps).
   /// Returns the new dt.
   double retryWithHalfStep();
@@ -124,7 +125,6 @@ private:
   double listSkin() const;
   /// The largest move from r^n for which the halo built at r^n still holds every pair at r*.
   double haloReachLimit() const;
-  double dt() const { return m_dt; }
   std::string runawayMessage(long step, double time, double moved) const;
   void detectFreeSurface();
   PressureSolveReport solvePressure();
@@ -148,15 +148,8 @@ private:
   static constexpr double kBlowUpSpeedFactor = 20.0;
   /// Throws UnstableFlowError when the step left a fluid speed above kBlowUpSpeedFactor sqrt(g L).
   void checkBlowUp(double max_velocity) const;
-  /// Steps a retried step's dt holds before it may rise again.
-  static constexpr long kRetryHoldSteps = 20;
   /// The largest particle shift of one step, in l0.
   static constexpr double kMaxShift = 0.1;
-  /// The next step's dt from this step's largest fluid speed (Courant limit, growth at most
-  /// 25 % a step and none while a retry's dt holds, the last step cut to end on time.end).
-  void chooseNextDt(double max_velocity);
-  /// time.dt, and with time.courant > 0 at most CaseConfig::calmStep().
-  double largestDt() const;
   /// "gid at (x, y, z) with velocity (...)" of the fluid particle that moved `displacement`.
   std::string describeFastest(double displacement) const;
 
@@ -188,15 +181,7 @@ private:
   std::vector<Vec3> m_pressure_gradient; ///< eq. (5) per owned particle, kept to reuse its storage
   std::vector<Vec3> m_dummy_gradient; ///< rho f per owned particle: pressure gradient extrapolated into dummies
   TankKinematics m_kinematics;        ///< of the step being taken
-  double m_time = 0.0;
-  long m_step = 0;
-  double m_dt = 0.0; ///< the next step's dt: time.dt, less where the Courant limit asks, cut to land on time.end
-  /// Time and step where m_dt took its value: t = origin time + (step - origin step) dt, so a run
-  /// at a fixed dt has t = step dt exactly.
-  double m_previous_dt = 0.0; ///< the dt of the last step taken (the step that left u^n)
-  double m_dt_origin_time = 0.0;
-  long m_dt_origin_step = 0;
-  long m_dt_hold_until_step = 0; ///< m_dt may not rise before this step (after a retry)
+  TimeStepController m_clock; ///< time, step and dt (its limits, rise, retry hold, landing on time.end)
   std::int64_t m_collisions = 0; ///< pairs the collision model acted on this step, all ranks
   double m_imbalance = 1.0;
   bool m_repartitioned = false;
