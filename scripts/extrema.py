@@ -14,17 +14,23 @@ import numpy as np
 from mpslosh_py.metrics import local_extrema, moving_average, window_samples
 from mpslosh_py.readers import probe_table
 
-ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-ap.add_argument("run")
-ap.add_argument("column")
-ap.add_argument("--window", type=float, default=0.2)
-args = ap.parse_args()
-data = probe_table(args.run)
-t, y = data["time"], data[args.column]
-w = window_samples(t, args.window, 3)
-s = moving_average(y, w)
-for kind, pick in (("max", np.max), ("min", np.min)):
-    times, values = local_extrema(t, s, w, pick)
-    periods = np.diff(times)
-    print(f"{kind}: " + ", ".join(f"{x:.3f} s ({v:.4g})" for x, v in zip(times, values)))
-    print("  periods: " + ", ".join(f"{p:.3f}" for p in periods) + " s")
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("column")
+    ap.add_argument("--window", type=float, default=0.2)
+    args = ap.parse_args()
+    data = probe_table(args.run)
+    t, y = data["time"], data[args.column]
+    w = window_samples(t, args.window, 3)
+    s = moving_average(y, w)
+    for kind, pick in (("max", np.max), ("min", np.min)):
+        times, values = local_extrema(t, s, w, pick)
+        periods = np.diff(times)
+        print(f"{kind}: " + ", ".join(f"{x:.3f} s ({v:.4g})" for x, v in zip(times, values)))
+        print("  periods: " + ", ".join(f"{p:.3f}" for p in periods) + " s")
+
+
+if __name__ == "__main__":
+    main()

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   petsc-dev libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev
   catch2
-  libyaml-dev nlohmann-json3-dev python3 python3-numpy python3-h5py python3-matplotlib python3-yaml
+  libyaml-dev nlohmann-json3-dev python3 python3-numpy python3-h5py python3-matplotlib python3-yaml python3-pytest
   slurm-wlm munge
   paraview python3-paraview xvfb xauth
 )

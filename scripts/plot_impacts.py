@@ -19,10 +19,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpslosh_py import readers  # noqa: E402
-from mpslosh_py.metrics import gridded_running_mean, offset_before  # noqa: E402
-from mpslosh_py.plots import pyplot  # noqa: E402
+from mpslosh_py import readers
+from mpslosh_py.metrics import gridded_running_mean, offset_before
+from mpslosh_py.plots import pyplot
 
 COLOURS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:brown", "tab:olive")
 

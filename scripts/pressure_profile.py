@@ -10,13 +10,11 @@ prints the slope as a share of rho g (positive: steeper than hydrostatic) and th
 the middle of the z range.
 """
 import argparse
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpslosh_py import readers  # noqa: E402
+from mpslosh_py import readers
 
 
 def main():

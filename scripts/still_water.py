@@ -14,11 +14,9 @@ usage: scripts/still_water.py RUN [RUN ...] [--window 1 2] [--probe P]
 import argparse
 import math
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpslosh_py import metrics, readers  # noqa: E402
-from mpslosh_py.theory import hydrostatic_pressure  # noqa: E402
+from mpslosh_py import metrics, readers
+from mpslosh_py.theory import hydrostatic_pressure
 
 
 def still_water(run, t0, t1, probe):

@@ -21,10 +21,8 @@ With --order NAME the observed order of convergence of that column between succe
 import argparse
 import json
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpslosh_py import convergence  # noqa: E402
+from mpslosh_py import convergence
 
 
 def spacing_of(run):

@@ -6,8 +6,10 @@
            crossings and extrema (numpy)
   theory   linear potential-flow sloshing in a rectangular tank (numpy)
   plots    the figures of validate.py, plot_probes.py, plot_runs.py and sweep.py (matplotlib)
+  cli      mpslosh-post: the scripts beside this folder as subcommands (standard library)
 
 The scripts beside this folder import it (`from mpslosh_py import readers`): Python puts a
-script's own folder first on the import path. Checked by tests/python/test_mpslosh_py.py (ctest
-python-mpslosh-py).
+script's own folder first on the import path, so they need no install. pyproject.toml installs the
+package and mpslosh-post (pip install -e .). Checked by tests/python/test_mpslosh_py.py (pytest,
+ctest python-mpslosh-py).
 """

@@ -1,31 +1,32 @@
 #!/usr/bin/python3
-"""Checks of scripts/mpslosh_py (readers, metrics, theory, plots) on small synthetic inputs with
-analytic answers (ctest python-mpslosh-py).
+"""Checks of scripts/mpslosh_py (readers, metrics, theory, plots, the mpslosh-post command) on small
+synthetic inputs with analytic answers (ctest python-mpslosh-py).
 
-usage: /usr/bin/python3 tests/python/test_mpslosh_py.py [NAME ...]   (NAME: test functions to run)
+usage: /usr/bin/python3 -m pytest -q tests/python/test_mpslosh_py.py [-k NAME]
+       (/usr/bin/python3 tests/python/test_mpslosh_py.py [PYTEST ARGS] runs the same)
 
-Debian's python3 with numpy, h5py and matplotlib. Prints "ok NAME" or "FAIL NAME: why" per test;
-the last line says "N passed, M failed"; exit status 1 if any failed.
+Debian's python3 with pytest, numpy, h5py and matplotlib (scripts/install-deps.sh); a test whose
+module is missing is reported as skipped. Each test writes into its own tmp_path. The package need
+not be installed: scripts/ is put first on the import path, as for a script run directly.
 """
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
-import tempfile
-import traceback
 
-import numpy as np
+import pytest
+
+np = pytest.importorskip("numpy")
 
 SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
 sys.path.insert(0, SCRIPTS)
-from mpslosh_py import metrics, plots, readers, theory  # noqa: E402
-
-TMP = tempfile.mkdtemp(prefix="mpslosh_py_test_")
+from mpslosh_py import cli, metrics, plots, readers, theory  # noqa: E402
 
 
-def write(name, text):
-    path = os.path.join(TMP, name)
+def write(folder, name, text):
+    path = os.path.join(folder, name)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:
         f.write(text)
@@ -38,16 +39,16 @@ def near(a, b, tolerance):
 
 # ---------------------------------------------------------------- readers
 
-def probes_csv(folder, times, columns):
-    """A probes.csv as mpslosh writes it (%.6f) into TMP/folder."""
+def probes_csv(tmp, folder, times, columns):
+    """A probes.csv as mpslosh writes it (%.6f) into tmp/folder."""
     lines = ["time," + ",".join(columns)]
     for k, t in enumerate(times):
         lines.append(f"{t:.6f}," + ",".join(f"{values[k]:.6f}" for values in columns.values()))
-    return write(os.path.join(folder, "probes.csv"), "\n".join(lines) + "\n")
+    return write(tmp, os.path.join(folder, "probes.csv"), "\n".join(lines) + "\n")
 
 
-def test_probe_columns_keep_names_order_and_values():
-    path = probes_csv("run_a", [0.002, 0.004, 0.006], {"Sensor1": [1.5, -2.25, 3.0], "gauge_left_m": [0.6, 0.61, 0.59]})
+def test_probe_columns_keep_names_order_and_values(tmp_path):
+    path = probes_csv(tmp_path, "run_a", [0.002, 0.004, 0.006], {"Sensor1": [1.5, -2.25, 3.0], "gauge_left_m": [0.6, 0.61, 0.59]})
     for where in (path, os.path.dirname(path)):  # the file or its run folder
         c = readers.probe_columns(where)
         assert list(c) == ["time", "Sensor1", "gauge_left_m"], list(c)
@@ -58,28 +59,28 @@ def test_probe_columns_keep_names_order_and_values():
     assert matrix.shape == (3, 3) and matrix[2, 0] == 0.006 and matrix[1, 1] == -2.25, matrix
 
 
-def test_probe_matrix_of_a_header_only_file():
-    path = write("run_empty/probes.csv", "time,P\n")
+def test_probe_matrix_of_a_header_only_file(tmp_path):
+    path = write(tmp_path, "run_empty/probes.csv", "time,P\n")
     assert readers.probe_matrix(path).shape == (0, 2)
     assert readers.probe_columns(path) == {"time": [], "P": []}
 
 
-def test_readers_import_without_numpy():
+def test_readers_import_without_numpy(tmp_path):
     # check_run.py reads probes.csv with a python3 that may have no numpy (ctest's Python3_EXECUTABLE)
     code = ("import sys; sys.path.insert(0, sys.argv[1]); from mpslosh_py import readers; "
             "readers.probe_columns(sys.argv[2]); readers.read_summary(sys.argv[3]); "
             "print(sorted(m for m in ('numpy', 'h5py', 'matplotlib') if m in sys.modules))")
-    path = probes_csv("run_b", [0.1], {"P": [1.0]})
-    write("run_b/summary.json", '{"case": "x"}')
+    path = probes_csv(tmp_path, "run_b", [0.1], {"P": [1.0]})
+    write(tmp_path, "run_b/summary.json", '{"case": "x"}')
     out = subprocess.run([sys.executable, "-c", code, SCRIPTS, path, os.path.dirname(path)],
                          capture_output=True, text=True, check=True).stdout.strip()
     assert out == "[]", out
 
 
-def test_step_cost_of_a_summary():
+def test_step_cost_of_a_summary(tmp_path):
     # 2 steps of 1000 fluid particles on 2 ranks: 0.3 s of stages (Output left out) is 150 us a
     # particle-step; 10 MB on the largest rank is 20.48 KB a particle
-    run = os.path.dirname(write("run_cost/summary.json", json.dumps({
+    run = os.path.dirname(write(tmp_path, "run_cost/summary.json", json.dumps({
         "steps": 2, "fluid_particles": 1000, "ranks": 2, "peak_rss_mb_max_rank": 10.0, "ksp_iterations_mean": 7.5,
         "stage_seconds_max_rank": {"Pressure": 0.2, "Neighbors": 0.1, "Output": 5.0}})))
     c = readers.step_cost(run)
@@ -87,8 +88,8 @@ def test_step_cost_of_a_summary():
     assert c["ksp_iterations"] == 7.5 and math.isclose(c["pressure_share"], 2 / 3), c
 
 
-def test_read_resolved_and_excitation_omega():
-    path = write("resolved.yaml",
+def test_read_resolved_and_excitation_omega(tmp_path):
+    path = write(tmp_path, "resolved.yaml",
                  "# x\ntank: {length: 0.8, width: 0.35, height: 0.5}\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
                  "motion:\n  center: [0.4, 0.175, 0.25]\n  surge: {amplitude: 0, omega: 1, phase: 0}\n"
                  "  sway: {amplitude: 0.01, omega: 3.772, phase: 0}\n"
@@ -101,20 +102,20 @@ def test_read_resolved_and_excitation_omega():
     assert readers.excitation_omega({"motion": {"file": "m.csv"}}) is None
 
 
-def test_read_run():
-    probes_csv("run_c", [0.5, 1.0], {"P": [10.0, 20.0]})
-    write("run_c/summary.json", '{"case": "free_decay_coarse", "spacing": 0.025}')
-    write("run_c/case_resolved.yaml", "gravity: 9.81\n")
-    data, summary, config = readers.read_run(os.path.join(TMP, "run_c"))
+def test_read_run(tmp_path):
+    probes_csv(tmp_path, "run_c", [0.5, 1.0], {"P": [10.0, 20.0]})
+    write(tmp_path, "run_c/summary.json", '{"case": "free_decay_coarse", "spacing": 0.025}')
+    write(tmp_path, "run_c/case_resolved.yaml", "gravity: 9.81\n")
+    data, summary, config = readers.read_run(os.path.join(tmp_path, "run_c"))
     assert list(data) == ["time", "P"] and data["P"][1] == 20.0
     assert summary["spacing"] == 0.025 and config["gravity"] == 9.81
 
 
-def test_fields_and_checkpoint():
-    import h5py
-    run = os.path.join(TMP, "run_d")
+def test_fields_and_checkpoint(tmp_path):
+    h5py = pytest.importorskip("h5py")
+    run = os.path.join(tmp_path, "run_d")
     os.makedirs(os.path.join(run, "fields"))
-    write("run_d/fields_index.csv", "time,step,step_file,walls_file\n0,0,fields/s0.h5,fields/w0.h5\n"
+    write(tmp_path, "run_d/fields_index.csv", "time,step,step_file,walls_file\n0,0,fields/s0.h5,fields/w0.h5\n"
           "0.05,25,fields/s1.h5,fields/w0.h5\n")
     with h5py.File(os.path.join(run, "fields/s1.h5"), "w") as h5:
         h5["/fluid/position"] = np.arange(6.0).reshape(2, 3)
@@ -255,12 +256,12 @@ def test_gridded_running_mean_of_an_unevenly_sampled_line_and_a_dry_offset():
     assert -100.0 < metrics.offset_before(t, step, 0.9) < 2000.0  # over [0.3, 0.75]: both
 
 
-def test_spheric_reference_splits_the_envelopes():
-    folder = os.path.join(TMP, "validation", "spheric-test10-roll-sloshing")
+def test_spheric_reference_splits_the_envelopes(tmp_path):
+    folder = os.path.join(tmp_path, "validation", "spheric-test10-roll-sloshing")
     rows = "\n".join(f"{0.0025 * k:.4f},{(100.0 if k % 2 == 0 else -100.0) + k},{1 if k % 2 == 0 else 0}" for k in range(8))
-    write(os.path.join(folder, "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv"),
+    write(tmp_path, os.path.join(folder, "exp_pressure_sensor1_lateral_water_1x_time_sorted.csv"),
           "# a comment\n# another\ntime_s,pressure_Pa,even_row\n" + rows + "\n")
-    ref = readers.spheric_reference(os.path.join(TMP, "validation"))
+    ref = readers.spheric_reference(os.path.join(tmp_path, "validation"))
     assert ref["rows"].shape == (8, 3) and ref["upper"].shape == (4, 3) and ref["lower"].shape == (4, 3)
     assert np.all(ref["upper"][:, 2] == 1) and np.all(ref["lower"][:, 2] == 0)
     # the midline at the upper envelope's times: (100 + k) and the lower envelope interpolated
@@ -353,14 +354,14 @@ def bouscasse_shape(phase):
     return 0.02 * np.cos(x) + 0.01 * np.cos(2 * x)
 
 
-def bouscasse_reference_dir():
-    """A reference file in the format of Bouscasse's (comments, t/T and elevation columns) in TMP:
+def bouscasse_reference_dir(tmp):
+    """A reference file in the format of Bouscasse's (comments, t/T and elevation columns) in tmp:
     87 points over t/T 8.547 ... 10.998, unevenly spaced, with the three crests among them."""
     rng = np.random.default_rng(5)
     phase = np.sort(np.r_[8.547, 10.998, 8.87, 9.87, 10.87, rng.uniform(8.56, 10.99, 82)])
     rows = "\n".join(f"{p:.3f} {bouscasse_shape(p):.6f}" for p in phase)
-    folder = os.path.join(TMP, "validation_bouscasse")
-    write(os.path.join(folder, "bouscasse2013-shallow-sloshing", "bouscasse2013_series5_wave_elevation_digitised_pysph.txt"),
+    folder = os.path.join(tmp, "validation_bouscasse")
+    write(tmp, os.path.join(folder, "bouscasse2013-shallow-sloshing", "bouscasse2013_series5_wave_elevation_digitised_pysph.txt"),
           "# Bouscasse et al. (2013), synthetic\n# col1: t/T [-]  col2: elevation [m]\n" + rows + "\n")
     return folder
 
@@ -373,9 +374,9 @@ def bouscasse_run(t, eta):
     return {"time": t, "gauge_left_m": 0.03 + eta}, config
 
 
-def test_bouscasse_reader_and_family():
+def test_bouscasse_reader_and_family(tmp_path):
     import validate
-    folder = bouscasse_reference_dir()
+    folder = bouscasse_reference_dir(tmp_path)
     phase, eta = readers.bouscasse_reference(folder)
     assert len(phase) == 87 and phase[0] == 8.547 and phase[-1] == 10.998 and np.all(np.diff(phase) >= 0), phase
     assert near(eta[np.searchsorted(phase, 9.87)], 0.03, 1e-9)
@@ -383,9 +384,9 @@ def test_bouscasse_reader_and_family():
     assert validate.CASES[validate.family_of("shallow_bouscasse2013")] is validate.bouscasse
 
 
-def test_bouscasse_metric_of_the_reference_itself_and_of_a_late_high_copy():
+def test_bouscasse_metric_of_the_reference_itself_and_of_a_late_high_copy(tmp_path):
     import validate
-    folder = bouscasse_reference_dir()
+    folder = bouscasse_reference_dir(tmp_path)
     T = 2 * math.pi / BOUSCASSE_OMEGA
     phase_ref, eta_ref = readers.bouscasse_reference(folder)
     t_ref = phase_ref * T
@@ -494,32 +495,32 @@ def test_step_alternation_and_rms_speed():
     assert abs(metrics.rms_speed(0.5 * 70.0 * 0.02 ** 2, 70.0) - 0.02) < 1e-15  # KE = M v^2 / 2
 
 
-def test_still_water_figures_of_a_run():
+def test_still_water_figures_of_a_run(tmp_path):
     import still_water
     # hydrostatics at the probe: 1000 * 9.81 * (0.25 - 0.05) = 1962 Pa; the run reads it 1 % high
     # with a +-10 Pa alternation over 1-2 s, and the fluid (70 kg) moves at 0.01 m/s
     t = np.round(np.arange(1, 2001) * 1e-3, 6)
     p = 1.01 * 1962.0 + 10.0 * (-1.0) ** np.arange(len(t))
-    probes_csv("run_sw", list(t), {"P": list(p)})
-    write("run_sw/summary.json", '{"fluid_particles": 4480, "spacing": 0.025}')
-    write("run_sw/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
+    probes_csv(tmp_path, "run_sw", list(t), {"P": list(p)})
+    write(tmp_path, "run_sw/summary.json", '{"fluid_particles": 4480, "spacing": 0.025}')
+    write(tmp_path, "run_sw/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
           "  density: 1000\nprobes:\n  P: [0, 0.175, 0.05]\n")
     kinetic = 0.5 * 4480 * 1000 * 0.025 ** 3 * 0.01 ** 2
-    write("run_sw/energy.csv", "time,kinetic_J\n" + "".join(f"{x},{kinetic}\n" for x in t))
-    f = still_water.still_water(os.path.join(TMP, "run_sw"), 1.0, 2.0, "P")
+    write(tmp_path, "run_sw/energy.csv", "time,kinetic_J\n" + "".join(f"{x},{kinetic}\n" for x in t))
+    f = still_water.still_water(os.path.join(tmp_path, "run_sw"), 1.0, 2.0, "P")
     assert abs(f["mean"] - 0.01) < 1e-6, f
     assert abs(f["alternation_pa"] - 20.0) < 1e-6, f
     assert abs(f["speed_mean"] - 0.01) < 1e-12 and abs(f["speed_share"] - 0.01 / np.sqrt(9.81 * 0.25)) < 1e-12, f
 
 
-def test_impact_groups_compare_medians():
+def test_impact_groups_compare_medians(tmp_path):
     import compare_impacts
     # three replicates against two: peaks 100, 300, 200 (median 200, spread -50 and +50 %) against
     # 150 and 250 (median 200): the medians agree although single runs differ by up to a factor 3
     def run(name, peak, impulse):
-        write(name + "/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
+        write(tmp_path, name + "/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
             {"reference_time_s": 4.067, "peak_Pa": peak, "impulse_Pa_s": impulse, "max_5ms_mean_Pa": peak / 2}]}}}}))
-        return compare_impacts.read_impacts(os.path.join(TMP, name))
+        return compare_impacts.read_impacts(os.path.join(tmp_path, name))
     a = [run("imp_a1", 100.0, 10.0), run("imp_a2", 300.0, 12.0), run("imp_a3", 200.0, 11.0)]
     b = [run("imp_b1", 150.0, 10.0), run("imp_b2", 250.0, 10.0)]
     rows = {row[2]: row for row in compare_impacts.comparison_rows(a, b)}
@@ -543,7 +544,7 @@ def test_impact_groups_compare_medians():
     assert compare_impacts.experiment_lines("G", [errors(0.1, None)])[4].endswith(": -"), "no onset at all"
 
 
-def test_study_table_rows_and_observed_order():
+def test_study_table_rows_and_observed_order(tmp_path):
     import study_table
     # an error that halves with l0 is first order, one that quarters is second order
     rows = [(0.04, {"e": 0.4}), (0.02, {"e": -0.2}), (0.01, {"e": 0.05}), (0.005, {"e": 0.0})]
@@ -551,11 +552,11 @@ def test_study_table_rows_and_observed_order():
     assert near(orders[0][2], 1.0, 1e-12) and near(orders[1][2], 2.0, 1e-12), orders
     assert orders[2][2] is None, "a zero error has no order"
     # a free-decay run as validate.py and mpslosh leave it: its row names D, l0 and the errors
-    run = os.path.join(TMP, "study_fd")
-    write("study_fd/case_resolved.yaml", "tank:\n  dimensions: 2\nparticles:\n  spacing: 0.0125   # m\n")
-    write("study_fd/summary.json", json.dumps({"dimensions": 2, "fluid_particles": 1280, "steps": 6000,
+    run = os.path.join(tmp_path, "study_fd")
+    write(tmp_path, "study_fd/case_resolved.yaml", "tank:\n  dimensions: 2\nparticles:\n  spacing: 0.0125   # m\n")
+    write(tmp_path, "study_fd/summary.json", json.dumps({"dimensions": 2, "fluid_particles": 1280, "steps": 6000,
                                                 "wall_time_s": 75.5, "us_per_particle_step": 9.83}))
-    write("study_fd/validation.json", json.dumps({"family": "free_decay", "metrics": {
+    write(tmp_path, "study_fd/validation.json", json.dumps({"family": "free_decay", "metrics": {
         "theory": {}, "P": {"period_error_rel": -0.0113, "log_decrement": 0.0096}}}))
     family, spacing, cells, values = study_table.row_of(run)
     assert family == "free_decay" and spacing == 0.0125 and cells["D"] == "2", cells
@@ -563,7 +564,7 @@ def test_study_table_rows_and_observed_order():
     assert values["P_period"] == -0.0113
 
 
-def test_convergence_orders_and_run_metrics():
+def test_convergence_orders_and_run_metrics(tmp_path):
     from mpslosh_py import convergence as cv
     h = [0.04, 0.02, 0.01]
     # e = 3 h^2 exactly: least squares and every neighbour pair give 2, and |e| falls
@@ -584,18 +585,18 @@ def test_convergence_orders_and_run_metrics():
     t = np.round(np.arange(0, 600) * 1e-3, 6)
     p = np.full(len(t), 1.01 * 1962.0)
     p[0] = 0.98 * 1962.0
-    probes_csv("conv_hs", list(t), {"P": list(p)})
-    write("conv_hs/summary.json", '{"case": "hydrostatic_2d", "fluid_particles": 1280, "steps": 600}')
-    write("conv_hs/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
+    probes_csv(tmp_path, "conv_hs", list(t), {"P": list(p)})
+    write(tmp_path, "conv_hs/summary.json", '{"case": "hydrostatic_2d", "fluid_particles": 1280, "steps": 600}')
+    write(tmp_path, "conv_hs/case_resolved.yaml", "gravity: 9.81\nfluid:\n  box: [0, 0, 0, 0.8, 0.35, 0.25]\n"
           "  density: 1000\nprobes:\n  P: [0, 0.175, 0.05]\n")
-    family, values, _ = cv.run_metrics(os.path.join(TMP, "conv_hs"))
+    family, values, _ = cv.run_metrics(os.path.join(tmp_path, "conv_hs"))
     assert family == "hydrostatic" and near(values["mean"], 0.01, 1e-9) and near(values["first_step"], -0.02, 1e-9)
     # a SPHERIC run's impacts as validate.py leaves them: signed errors by impact, the mean magnitude
-    write("conv_sp/summary.json", '{"case": "roll_spheric10_2d_coarse"}')
-    write("conv_sp/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
+    write(tmp_path, "conv_sp/summary.json", '{"case": "roll_spheric10_2d_coarse"}')
+    write(tmp_path, "conv_sp/validation.json", json.dumps({"metrics": {"Sensor1": {"reference": {"impacts": [
         {"peak_error_rel": 0.1, "time_error_s": 0.01, "impulse_error_rel_offset_corrected": -0.2},
         {"peak_error_rel": -0.3, "time_error_s": -0.02, "impulse_error_rel_offset_corrected": 0.1}]}}}}))
-    family, values, _ = cv.run_metrics(os.path.join(TMP, "conv_sp"))
+    family, values, _ = cv.run_metrics(os.path.join(tmp_path, "conv_sp"))
     assert family == "roll_spheric10" and values["peak2"] == -0.3 and near(values["mean_abs_impulse"], 0.15, 1e-12)
 
 
@@ -630,7 +631,8 @@ def test_lattice_stability_of_pair_repulsions():
 
 # ---------------------------------------------------------------- plots
 
-def test_plots_write_png_files():
+def test_plots_write_png_files(tmp_path):
+    pytest.importorskip("matplotlib")
     t = np.linspace(0, 2, 201)
     y = np.sin(3 * t)
     written = []
@@ -642,7 +644,7 @@ def test_plots_write_png_files():
             ("energy", lambda png: plots.energy_budget([("a", {"time": t, "change_J": -0.1 * t, "total_J": 10 - 0.1 * t,
                                                               "kinetic_J": 0.5 + 0.5 * y, "pressure_J": -0.1 * t,
                                                               "body_force_J": 0 * t})], "x", png))):
-        png = os.path.join(TMP, name + ".png")
+        png = os.path.join(tmp_path, name + ".png")
         draw(png)
         with open(png, "rb") as f:
             assert f.read(8) == b"\x89PNG\r\n\x1a\n", name
@@ -650,20 +652,56 @@ def test_plots_write_png_files():
     assert len(written) == 5
 
 
-def main(names):
-    tests = [(n, f) for n, f in globals().items() if n.startswith("test_") and callable(f) and (not names or n in names)]
-    failed = 0
-    for name, fn in tests:
-        try:
-            fn()
-            print(f"ok {name}")
-        except Exception:  # an assertion or an error: the test fails, the others still run
-            failed += 1
-            print(f"FAIL {name}: {traceback.format_exc().strip().splitlines()[-1]}")
-            traceback.print_exc()
-    print(f"{len(tests) - failed} passed, {failed} failed")
-    return 1 if failed or not tests else 0
+# ---------------------------------------------------------------- mpslosh-post (mpslosh_py/cli.py)
+
+CLI_SUBCOMMANDS = ("validate", "plot", "compare", "estimate", "sweep", "study-table", "check-run", "still-water",
+                   "extrema")
+
+
+@pytest.mark.parametrize("runner", ["python3 -m mpslosh_py.cli", "mpslosh-post"])
+def test_cli_help_lists_the_subcommands(runner):
+    # the module always; the entry point of pip install -e . when it is installed. PYTHONPATH makes
+    # either run this checkout's package
+    if runner == "mpslosh-post":
+        command = [shutil.which("mpslosh-post") or pytest.skip("mpslosh-post not installed (pip install -e .)")]
+    else:
+        command = [sys.executable, "-m", "mpslosh_py.cli"]
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([SCRIPTS] + [p for p in [os.environ.get("PYTHONPATH")] if p]))
+    out = subprocess.run(command + ["--help"], capture_output=True, text=True, env=env, timeout=60)
+    assert out.returncode == 0, out.stderr
+    listed = [line.split()[0] for line in out.stdout.splitlines() if line.startswith("  ") and not line.startswith("   ")]
+    assert set(CLI_SUBCOMMANDS) <= set(listed) and listed == list(cli.COMMANDS), listed
+    assert out.stdout.startswith("usage: mpslosh-post SUBCOMMAND"), out.stdout
+
+
+@pytest.mark.parametrize("subcommand", list(cli.COMMANDS))
+def test_cli_subcommand_help_is_the_scripts_own(subcommand, capsys):
+    # mpslosh-post SUB --help is scripts/SCRIPT.py --help: its argparse prints the usage and exits 0
+    path = sys.path[:]
+    try:
+        with pytest.raises(SystemExit) as stop:
+            cli.main([subcommand, "--help"])
+    except ModuleNotFoundError as missing:  # e.g. yaml for estimate.py and sweep.py, h5py for check_output.py
+        pytest.skip(f"{cli.COMMANDS[subcommand]} needs {missing.name}")
+    assert stop.value.code in (0, None), stop.value.code
+    assert capsys.readouterr().out.startswith(f"usage: {cli.COMMANDS[subcommand]} ")
+    assert sys.path == path  # the scripts' folder put first for the run only
+
+
+def test_cli_runs_the_script_with_its_arguments(tmp_path, capsys):
+    # mpslosh-post extrema RUN P --window 0.051 is scripts/extrema.py RUN P --window 0.051: a sine of
+    # period 0.8 s, its crests at 0.2 s + k 0.8 s, 0.9933 high after the 51-sample mean (sinc)
+    t = np.arange(0, 4, 0.001)
+    probes_csv(tmp_path, "run_cli", list(t), {"P": list(np.sin(2 * math.pi * t / 0.8))})
+    assert cli.main(["extrema", os.path.join(tmp_path, "run_cli"), "P", "--window", "0.051"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("max: 0.200 s (0.9933), 1.000 s (0.9933), ") and out[2].startswith("min: 0.600 s"), out
+    assert out[1] == out[3] == "  periods: 0.800, 0.800, 0.800, 0.800 s", out
+    with pytest.raises(SystemExit) as stop:  # the script's own argument errors and exit status
+        cli.main(["extrema"])
+    assert stop.value.code == 2
+    assert cli.main(["no-such-subcommand"]) == 2 and cli.main([]) == 2
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(pytest.main([__file__] + sys.argv[1:]))
