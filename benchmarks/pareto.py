@@ -56,7 +56,7 @@ CASES = {
     "spheric10": {"file": "cases/roll_spheric10_coarse.yaml", "end": 6.6, "spacing": 0.0155},
 }
 
-# The paper's scheme, the default until stop 21 (docs/performance.md's tables before stop 21 are of it)
+# The paper's scheme, the default until 958b864 (docs/performance.md's tables of earlier builds are of it)
 PAPER = ["-mps_gradient", "conservative", "-mps_re_laplacian", "4.01", "-mps_surface_condition", "particles",
          "-mps_repulsion_radius", "0", "-mps_collision_distance", "0.5"]
 
@@ -227,7 +227,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--suite", choices=["quick", "full", "schemes"], default="quick")
     parser.add_argument("--scheme", choices=["default", "paper", "both"], default="default",
-                        help="the default scheme (stop 21), the paper's, or both, in the sweep")
+                        help="the default (improved) scheme, the paper's, or both, in the sweep")
     parser.add_argument("--spacings", default=None, help="factors of the case's l0, e.g. 1,0.8 (default: the suite's)")
     parser.add_argument("--cost", choices=["wall", "cpu"], default="wall", help="the plots' cost axis")
     parser.add_argument("--cases", default="hydrostatic,surge_linear,spheric10")

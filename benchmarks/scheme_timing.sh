@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The default scheme (stop 21) against the paper's and the whole-row improved scheme on a quiet
+# The default scheme against the paper's and the whole-row improved scheme on a quiet
 # machine (run nothing else meanwhile): still water of 90 288 fluid particles for 5 steps on
 # 2 ranks, REPEAT interleaved runs of each (median of the step stages per fluid particle-step),
 # then the default case and SPHERIC Test 10 at l0 = 0.00775 m (0.2 s) as whole runs.
-# Usage: benchmarks/scheme_timing.sh [REPEAT] [BINARY] [OUT]   (docs/performance.md, "Stop 21")
+# Usage: benchmarks/scheme_timing.sh [REPEAT] [BINARY] [OUT]
+# (docs/performance.md, "the default scheme against the paper's, and issue 11's targets again")
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 repeat="${1:-3}"; binary="${2:-$root/build/mpslosh}"; out="${3:-$root/runs/scheme_timing}"

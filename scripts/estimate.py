@@ -75,7 +75,7 @@ DEFAULTS = {
 # ------------------------------------------------------------------ measured figures
 
 # The fits were measured with the paper's scheme (the Laplacian at 4.01 l0, the default until
-# stop 21): for the default scheme at 2.1 l0, whose rows hold about 32 entries instead of 256,
+# 958b864): for the default scheme at 2.1 l0, whose rows hold about 32 entries instead of 256,
 # they are upper bounds (docs/performance.md: 2.3 times less time and memory per step).
 MEASURED = {
     # `estimate.py --calibrate` of the runs below (README, "Running on a cluster", has the commands):

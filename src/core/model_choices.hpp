@@ -41,10 +41,11 @@ enum class SourceDivergence { Mps, DensityRate };
 
 /// Over what time eq. (8) removes the divergence that the last step left in u^n (TimeStepper's
 /// source rate a = u^n / T + (u* - u^n) / dt):
-///  - TimeScale (the default since stop 26): T = max(tau, dt), tau eq. (8)'s density time scale:
+///  - TimeScale (the default): T = max(tau, dt), tau eq. (8)'s density time scale:
 ///    a share dt / T of it a step, the same per second whatever dt the steps take. With dt = tau
 ///    it is Step. A fixed dt of 5e-4 s then gives SPHERIC's impacts 2-4 within 10 % of the
-///    Courant-limited run's (docs/validation.md, stops 25 and 26).
+///    Courant-limited run's (docs/validation.md, "`mps.divergence_relaxation time_scale` is the
+///    default"; ARCHITECTURE.md, "The source of eq. 8").
 ///  - Step: T = the dt of the step that left it, so all of it goes in one step, and a run at a
 ///    quarter of the step removes the particle noise it holds four times as often: its SPHERIC
 ///    impacts come early and spread out.

@@ -51,7 +51,7 @@ struct SurfaceState {
 /// image's pressure instead, it took a value that jumps whenever the nearest particle to its image
 /// changes (a surface particle one spacing below sits at exactly l0 from the image of the dry
 /// wall particle above), and still water grew restless from the top of the tank's vertical edges
-/// (docs/validation.md, "The water line at the wall (stop 21)").
+/// (docs/validation.md, "The water line at the wall").
 inline std::uint8_t wallSurfaceFlag(const SurfaceState &s, bool complete_rows) {
   if (s.dry || (complete_rows && s.surface)) return kDryWall;
   return static_cast<std::uint8_t>(s.surface);

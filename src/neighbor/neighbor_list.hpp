@@ -20,7 +20,7 @@ namespace mps {
 /// cells of at least radius / kNeighborBinsPerRadius (coarser grids are searched fewer cells out).
 /// Bins of r/2 at 2.1 l0 take a third fewer instructions, but they reach further for the wall row
 /// test (RowRule::NearAlways), which changed the coarse Faltinsen run beyond round-off
-/// (docs/performance.md, stop 22): kept at 4.
+/// (docs/performance.md, "the neighbour search and the halo"): kept at 4.
 constexpr int kNeighborBinsPerRadius = 4;
 
 /// Neighbours in compressed-row form: the neighbours of i are index[offset[i] .. offset[i+1]).

@@ -125,7 +125,8 @@ TEST_CASE("a repartition after the water moved restores the balance and keeps ev
 TEST_CASE("a tall tank's dry walls do not draw the water's work onto one rank", "[balance]") {
   // 0.6 m of tank over 0.1 m of water, partitioned as a run partitions it (METIS over the cells,
   // rank 0 giving the lattice's work): the particles with rows (fluid, walls near the water) split
-  // evenly. Counted as wet (the model before stop 23), the dry walls take a rank's share.
+  // evenly. Counted as wet (every wall 0.5, the model before 4fe91b0; ARCHITECTURE.md, "work"),
+  // the dry walls take a rank's share.
   const Communicator comm{MPI_COMM_WORLD};
   CaseConfig c = mps::test::smallTank(0.01, 0.1);
   c.tank_size = {0.2, 0.1, 0.6};

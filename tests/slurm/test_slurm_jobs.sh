@@ -42,7 +42,7 @@ unset MPSLOSH_LAUNCHER MPSLOSH_RESUBMIT MPSLOSH_STOP_MARGIN MPSLOSH_CHAIN_INDEX 
 cd "$work/jobs"
 case_file="$src/cases/sway_kanglee_coarse.yaml"
 # l0 = 0.05 m (560 fluid particles), 2.4 s of sloshing: 1 200 steps of 2 ms, seconds on 2 cores
-# (0.8 s took 2.8 s with the stop-21 default scheme, too short for a chain of three jobs)
+# (0.8 s took 2.8 s with the default scheme on 958b864's build, too short for a chain of three jobs)
 run_opts=(-particles_spacing 0.05 -time_end 2.4 -output_every 0 -output_progress_every 50)
 
 failures=0

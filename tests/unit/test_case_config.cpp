@@ -245,7 +245,7 @@ TEST_CASE("the key table: every default lies in its range, is one of its choices
       CHECK(std::any_of(key.choices.begin(), key.choices.end(), [&](const Choice &c) { return c.name == *v; }));
   }
   const CaseConfig d = defaultCaseConfig();
-  CHECK(d.mps.re_laplacian == 2.1); // the improved scheme (docs/validation.md, stop 21); the paper's: 4.01
+  CHECK(d.mps.re_laplacian == 2.1); // the improved scheme (ARCHITECTURE.md, "The default scheme"); the paper's: 4.01
   CHECK(d.mps.gradient_form == GradientForm::CorrectedMinimum);
   CHECK(d.mps.surface_condition == SurfaceCondition::HalfLayer);
   CHECK(d.mps.repulsion_radius == 1.0);

@@ -214,8 +214,9 @@ TEST_CASE("the corrected gradients read a wall particle without pressure as a du
   // wall particle with P = 0, as the completed rows leave one at the water line
   // (wallSurfaceFlag). Read at c's quasi-static P_c + rho f . r (0.5 rho g l0 one layer up, out of
   // the water two layers up), the gradient is what it is with those particles holding the
-  // hydrostatic pressure themselves. Left out of the water instead (before stop 21), the layer
-  // just above took no part in corrected_minimum's repulsion, whose other pairs then pushed c up
+  // hydrostatic pressure themselves. Left out of the water instead (as before 1340da9;
+  // docs/validation.md, "The water line at the wall"), the layer just above took no part in
+  // corrected_minimum's repulsion, whose other pairs then pushed c up
   const LatticeBlock block(4);
   const double rho_g = 9810.0, zc = block.x[block.c].z, level = zc + 1.5 * l0;
   std::vector<double> unknown(block.x.size()), held(block.x.size());
