@@ -6,7 +6,7 @@
 # MEASURED in scripts/estimate.py. Check, three other cases of different size on 2 ranks: the coarse
 # still water (4 480 fluid, 100 steps), the sway case at l0 = 0.01 m (70 000 fluid, 6 steps) and the
 # paper's sway case (560 000 fluid, 3 steps); `estimate.py --check` prints predicted against measured
-# wall time and peak memory per rank. Not a test: the figures go to the README.
+# wall time and peak memory per rank. Not a test: the figures go to docs/cluster.md.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="${1:-$(mktemp -d)}"

@@ -4,7 +4,7 @@
 # Variants run interleaved (round-robin), so that machine noise hits all of them alike.
 #   benchmarks/ppe_solver_options.sh [REPEAT=3] [STEPS=20] [SPACING=0.0125]
 # cases/hydrostatic.yaml pins the paper's scheme (4.01 l0); SCHEME="..." adds options to every
-# run, e.g. the default scheme's five (README, "The scheme"), so that its 2.1 l0 rows are timed.
+# run, e.g. the default scheme's five (docs/scheme.md), so that its 2.1 l0 rows are timed.
 # BINARY=... times another build. CASE=... and RUN="..." time another case over a window of your
 # choice instead (STEPS and SPACING are then ignored), e.g. 2D SPHERIC through its first impact:
 #   CASE=cases/roll_spheric10_2d.yaml RUN="-restart DIR/checkpoints/checkpoint_N.h5 -time_end 2.45" \

@@ -1,7 +1,7 @@
 # Sway sloshing of Yang, Tang & Wan section 3.1.1 (the Kang & Lee 2005 tank) at twice the paper's
 # resolution: l0 = 0.0025 m, 4 480 000 fluid particles (320 x 140 x 100), dt = 2.5e-4 s (the
 # paper's 5e-4 s halved with l0, the same Courant number). A cluster case: scripts/estimate.py
-# gives its memory and time (README, "Running on a cluster"); cases/sway_kanglee.yaml is the
+# gives its memory and time (docs/cluster.md); cases/sway_kanglee.yaml is the
 # paper's l0 = 0.005 m, cases/sway_kanglee_coarse.yaml runs in minutes.
 #
 # Tank L 0.8, W 0.35, H 0.5 m, depth 0.25 m (50 %); probe P on the left wall 0.0575 m above the bottom.

@@ -78,7 +78,7 @@ DEFAULTS = {
 # 958b864): for the default scheme at 2.1 l0, whose rows hold about 32 entries instead of 256,
 # they are upper bounds (docs/performance.md: 2.3 times less time and memory per step).
 MEASURED = {
-    # `estimate.py --calibrate` of the runs below (README, "Running on a cluster", has the commands):
+    # `estimate.py --calibrate` of the runs below (docs/cluster.md has the commands):
     # sway_kanglee_coarse.yaml at l0 = 0.05, 0.025, 0.0125 m on 1 rank (l0 = 0.0125 m twice) for the
     # time and memory fits, the l0 = 0.025 and 0.0125 m cases on 2 ranks for alpha.
     "machine": "the project's 2-core, 24 GiB development VM while other runs shared its cores "

@@ -92,7 +92,7 @@ mpslosh_launch() {
   # SIGTERM goes on as SIGUSR1, which mpslosh takes the same way: Open MPI's mpirun forwards
   # SIGUSR1 at once, but holds a SIGTERM for odls_base_sigkill_timeout (1 s) before it passes it
   # on and kills the ranks another timeout later, so a step longer than that would lose its
-  # checkpoint and mpirun would exit 1 (measured: README, "Checkpoint and restart")
+  # checkpoint and mpirun would exit 1 (measured: docs/output.md, "Checkpoint and restart")
   trap "echo 'mpslosh job: SIGTERM reached the batch shell; passed on as SIGUSR1'; kill -USR1 $pid 2>/dev/null" TERM
   local status=0
   while :; do

@@ -17,12 +17,12 @@ add_subdirectory(regression)
 add_subdirectory(slurm)
 add_subdirectory(python)
 
-# README.md's table of case keys is generated from the key table (src/config/case_key.cpp) by
+# docs/case-file.md's table of case keys is generated from the key table (src/config/case_key.cpp) by
 # `mpslosh -print_case_keys markdown` and must equal it (--update rewrites it).
-add_test(NAME readme-case-keys
+add_test(NAME case-file-keys
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/check_readme_keys.py
-                 --exe $<TARGET_FILE:mpslosh> --readme ${PROJECT_SOURCE_DIR}/README.md)
-set_tests_properties(readme-case-keys PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
+                 --exe $<TARGET_FILE:mpslosh> --readme ${PROJECT_SOURCE_DIR}/docs/case-file.md)
+set_tests_properties(case-file-keys PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
 
 # scripts/estimate.py keeps a copy of the defaults it needs (it plans runs without the executable):
 # each must equal the key table's (`mpslosh -print_case_keys json`).

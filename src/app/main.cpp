@@ -1,6 +1,6 @@
 // mpslosh: MPS simulation of liquid sloshing in a 3D rectangular tank under prescribed 6-DOF
 // motion. Usage: mpirun -np N mpslosh CASE.yaml [-key value ...]
-//        mpslosh -print_case_keys markdown|json   (the table of case keys; README.md's is the markdown)
+//        mpslosh -print_case_keys markdown|json   (the table of case keys; docs/case-file.md's is the markdown)
 //
 // main() owns MPI and PETSc start-up and shutdown and the error policy (ARCHITECTURE.md):
 // an mps::Error is thrown on every rank alike, printed once by rank 0, and ends the run with
@@ -24,7 +24,7 @@ namespace {
 
 const char *const kUsage = "usage: mpirun -np N mpslosh CASE.yaml [-key value ...]\n"
                            "  every case key can be overridden as -section_key value (e.g. -time_end 2);\n"
-                           "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see README.md\n"
+                           "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see docs/case-file.md\n"
                            "  -dry_run sets the case up without a step or a file and prints its layout as JSON\n"
                            "       mpslosh -print_case_keys markdown|json   prints the table of case keys\n";
 

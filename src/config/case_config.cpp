@@ -402,7 +402,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
 void rejectUnknownCaseOptions(PetscOptions options) {
   for (const std::string &name : OptionReader(options).allNames())
     if (isInCaseSection(name) && !isKnownCaseKey(name))
-      throw ConfigError("unknown option -" + name + " (see the case-file keys in README.md)");
+      throw ConfigError("unknown option -" + name + " (see the case-file keys in docs/case-file.md)");
 }
 
 std::string toYaml(const CaseConfig &c, const SolverSettings &solver) {

@@ -198,7 +198,7 @@ const char *const kTranslations = "amplitude of the translation (surge along x, 
 const char *const kRotations = "amplitude of the rotation (roll about x, pitch y, yaw z): "
                                "value = amplitude sin(omega t + phase)";
 
-/// The harmonic of every DOF: amplitudes, then frequencies, then phases (so that the README
+/// The harmonic of every DOF: amplitudes, then frequencies, then phases (so that the key table
 /// merges each group into one row). A DOF given by motion.file is not written back.
 void addDofs(std::vector<CaseKey> &keys) {
   auto harmonic = [](int d, double DofMotion::*part) {

@@ -2,7 +2,7 @@
 // CaseKey: one row of the table of case keys (config/case_key.cpp), the one place where a key's
 // name, type, unit, default, range and meaning are written. The table drives the reader
 // (readCaseConfig: parse, default, range check, store), the YAML pre-check and the
-// command-line check (which keys exist), case_resolved.yaml (toYaml) and the README's key table
+// command-line check (which keys exist), case_resolved.yaml (toYaml) and the key table of docs/case-file.md
 // (`mpslosh -print_case_keys markdown`, checked in ctest). Checks that involve two keys (fluid
 // inside the tank, dt <= end, ...) stay in case_config.cpp with the key's use.
 #include <functional>
@@ -64,11 +64,11 @@ struct CaseKey {
   KeyType type = KeyType::Real;
   std::string unit; ///< SI unit, l0, n0, ... or "-"
   std::optional<KeyValue> fallback; ///< the default, in user units; none: required or derived (see default_text)
-  std::string default_text; ///< README's default when there is no fallback value ("required", "tank centre")
+  std::string default_text; ///< the table's default when there is no fallback value ("required", "tank centre")
   Range range;
   std::vector<Choice> choices; ///< Choice and Names keys
   std::size_t count = 0;       ///< Reals keys: the list's length
-  std::string meaning;         ///< one line for the README
+  std::string meaning;         ///< one line for the key table
   double scale = 1.0; ///< stored value = given value * scale (degrees are stored in radians)
   bool required = false;
   /// Stores a given or default value (user units) into the configuration; empty: read by hand in
@@ -87,7 +87,7 @@ struct CaseKey {
   std::string flatName() const;
 };
 
-/// Every key a case may set, in the order of the README and case_resolved.yaml.
+/// Every key a case may set, in the order of docs/case-file.md's table and case_resolved.yaml.
 const std::vector<CaseKey> &caseKeys();
 
 /// The row of a plain key ("mps.gamma"); throws std::out_of_range for another name.
@@ -104,7 +104,7 @@ bool isInCaseSection(const std::string &flat_key);
 /// A value as text: YAML flow style ("[1, 2, 3]", "true", "0.01"; numbers with 12 digits).
 std::string formatValue(const KeyValue &value);
 
-/// The key table as Markdown (README.md's "Case file" table): key, type, unit, default, range, meaning.
+/// The key table as Markdown (docs/case-file.md's table): key, type, unit, default, range, meaning.
 /// Rows that differ only in the key's name are merged into one.
 std::string caseKeysMarkdown();
 

@@ -139,7 +139,7 @@ void precheckCaseFile(const std::string &path) {
   for (const FlatYamlKey &key : flattenYamlKeys(path))
     if (!isKnownCaseKey(key.name))
       throw ConfigError(path + ":" + std::to_string(key.line) + ": unknown key '" + key.dotted +
-                        "' (see the case-file keys in README.md)");
+                        "' (see the case-file keys in docs/case-file.md)");
 }
 
 } // namespace mps

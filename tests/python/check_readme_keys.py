@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""README.md's table of case keys against the key table it is generated from (standard library only).
+"""docs/case-file.md's table of case keys against the key table it is generated from (standard library only).
 
-  check_readme_keys.py --exe build/mpslosh [--readme README.md] [--update]
+  check_readme_keys.py --exe build/mpslosh [--readme docs/case-file.md] [--update]
 
-The table between the two markers in README.md must equal `mpslosh -print_case_keys markdown`
-(src/config/case_key.cpp). Exit status 0 when it does; 1 with a diff and the command that updates
-it when it does not. --update rewrites README.md's table instead.
+The table between the two markers in docs/case-file.md (or the file --readme names) must equal
+`mpslosh -print_case_keys markdown` (src/config/case_key.cpp). Exit status 0 when it does; 1 with
+a diff and the command that updates it when it does not. --update rewrites the file's table instead.
+ctest `case-file-keys` runs it.
 """
 import argparse
 import difflib
@@ -39,7 +40,9 @@ def split_readme(text, path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--exe", required=True)
-    parser.add_argument("--readme", default=os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "README.md")))
+    parser.add_argument("--readme", metavar="FILE",
+                        default=os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "docs", "case-file.md")),
+                        help="the Markdown file that holds the table (default: docs/case-file.md)")
     parser.add_argument("--update", action="store_true")
     args = parser.parse_args()
     table = generated(args.exe)
@@ -54,9 +57,9 @@ def main():
         print(f"{args.readme}: key table updated")
         return 0
     sys.stdout.writelines(difflib.unified_diff(current.splitlines(True), table.splitlines(True),
-                                               "README.md", "mpslosh -print_case_keys markdown"))
+                                               args.readme, "mpslosh -print_case_keys markdown"))
     print(f"{args.readme}: the key table differs from src/config/case_key.cpp's; run "
-          f"/usr/bin/python3 tests/python/check_readme_keys.py --exe {args.exe} --update")
+          f"/usr/bin/python3 tests/python/check_readme_keys.py --exe {args.exe} --readme {args.readme} --update")
     return 1
 
 

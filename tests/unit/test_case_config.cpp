@@ -335,7 +335,7 @@ TEST_CASE("every case file in cases/ is accepted", "[config]") {
   CHECK(read >= 20);
 }
 
-TEST_CASE("the README's key table merges rows that differ only in the key", "[config]") {
+TEST_CASE("the case-file key table merges rows that differ only in the key", "[config]") {
   const std::string table = caseKeysMarkdown();
   CHECK_THAT(table, Catch::StartsWith("| key | type | unit | default | range | meaning |\n|---|"));
   CHECK_THAT(table, Catch::Contains("| `motion.surge.omega`, `motion.sway.omega`, `motion.heave.omega`, "));
