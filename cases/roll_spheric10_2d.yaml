@@ -18,4 +18,7 @@ motion:
 probes:
   Sensor1: [0.0, 0.031, 0.093]
 output: {dir: out/roll_spheric10_2d, probe_every: 1.0e-3, every: 0, progress_every: 2000}
-ppe: {ksp_rtol: 1.0e-8}
+# PPE solved to 1e-6 with PMIS coarsening: 0.82-0.87 of the Pressure stage's time at 1e-8 with HMIS,
+# the pressure within 0.003 Pa of a 1e-12 solve after 180 steps (docs/performance.md, "The pressure
+# solver's tolerance and coarsening in 2D")
+ppe: {ksp_rtol: 1.0e-6, pc_hypre_boomeramg_coarsen_type: PMIS}
