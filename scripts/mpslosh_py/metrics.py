@@ -149,10 +149,16 @@ def crests_against(t, y, t_ref, y_ref, period, whole_window=True):
 
 def local_extrema(t, smooth, samples, pick):
     """Times and values of the samples of `smooth` that are the `pick` (np.max or np.min) of the
-    samples // 2 samples on either side, at least `samples` from either end."""
-    times = [t[i] for i in range(samples, len(smooth) - samples)
-             if smooth[i] == pick(smooth[i - samples // 2:i + samples // 2 + 1])]
-    values = [float(smooth[np.searchsorted(t, x)]) for x in times]
+    samples // 2 samples on either side, at least `samples` from either end. A run of adjacent
+    samples that tie (a crest the running mean makes flat) is one extremum, at its first sample."""
+    times, values, last = [], [], None
+    for i in range(samples, len(smooth) - samples):
+        if smooth[i] != pick(smooth[i - samples // 2:i + samples // 2 + 1]):
+            continue
+        if last != i - 1 or smooth[i] != smooth[last]:
+            times.append(t[i])
+            values.append(float(smooth[i]))
+        last = i
     return times, values
 
 

@@ -281,6 +281,20 @@ def test_local_extrema_of_a_sine():
     assert np.allclose(times, [3 * T / 4 + k * T for k in range(4)], atol=dt), times
 
 
+def test_local_extrema_count_a_flat_crest_once():
+    # two adjacent samples that tie at every crest: one extremum each, at the first of the two
+    t = np.arange(0, 4, 0.001)
+    y = np.sin(2 * math.pi * t / 0.8)
+    y = np.round(y, 3)  # plateaus of equal samples at the crests and troughs
+    times, values = metrics.local_extrema(t, y, 200, np.max)
+    assert len(times) == 5, times
+    assert np.allclose(np.diff(times), 0.8, atol=0.01), times
+    assert np.allclose(values, 1.0)
+    times, _ = metrics.local_extrema(t, y, 200, np.min)
+    assert len(times) == 5, times  # the last trough's plateau starts before the end margin
+    assert np.allclose(np.diff(times), 0.8, atol=0.01), times
+
+
 def test_upward_crossings():
     T = 1.166
     t = np.linspace(0, 8 * T, 8001)  # whole periods: the mean is 0
