@@ -112,18 +112,18 @@ void writeContents(Hdf5File &file, const ParticleRows &rows, const CheckpointSta
   file.writeSmallIntegers("/run/format_version", {kCheckpointFormat});
   const auto real = [&](const char *name, double v) { file.writeSmall(std::string("/run/") + name, {v}); };
   const auto integer = [&](const char *name, std::int64_t v) { file.writeSmallIntegers(std::string("/run/") + name, {v}); };
-  real("time", state.time);
-  integer("step", state.step);
+  real("time", state.clock.time);
+  integer("step", state.clock.step);
   integer("partitions", state.partitions);
   integer("last_partition_step", state.last_partition_step);
   real("spacing", state.spacing);
   integer("dimensions", state.dimensions);
   real("dt", state.dt);
-  real("step_dt", state.step_dt);
-  real("dt_origin_time", state.dt_origin_time);
-  integer("dt_origin_step", state.dt_origin_step);
-  real("previous_dt", state.previous_dt);
-  integer("dt_hold_until_step", state.dt_hold_until_step);
+  real("step_dt", state.clock.dt);
+  real("dt_origin_time", state.clock.origin_time);
+  integer("dt_origin_step", state.clock.origin_step);
+  real("previous_dt", state.clock.previous_dt);
+  integer("dt_hold_until_step", state.clock.hold_until_step);
   for (const NamedValue &total : state.totals) file.writeSmall("/run/totals/" + total.name, {total.value});
 }
 
@@ -156,18 +156,19 @@ CheckpointState readState(const Hdf5File &file) {
   CheckpointState state;
   const auto real = [&](const char *name) { return file.readSmallReal(std::string("/run/") + name).at(0); };
   const auto integer = [&](const char *name) { return file.readSmallInteger(std::string("/run/") + name).at(0); };
-  state.time = real("time");
-  state.step = static_cast<long>(integer("step"));
+  state.clock.time = real("time");
+  state.clock.step = static_cast<long>(integer("step"));
   state.partitions = static_cast<int>(integer("partitions"));
   state.last_partition_step = static_cast<long>(integer("last_partition_step"));
   state.spacing = real("spacing");
   if (file.exists("/run/dimensions")) state.dimensions = static_cast<int>(integer("dimensions"));
   state.dt = real("dt");
-  state.step_dt = real("step_dt");
-  state.dt_origin_time = real("dt_origin_time");
-  state.dt_origin_step = static_cast<long>(integer("dt_origin_step"));
-  state.previous_dt = real("previous_dt");
-  if (file.exists("/run/dt_hold_until_step")) state.dt_hold_until_step = static_cast<long>(integer("dt_hold_until_step"));
+  state.clock.dt = real("step_dt");
+  state.clock.origin_time = real("dt_origin_time");
+  state.clock.origin_step = static_cast<long>(integer("dt_origin_step"));
+  state.clock.previous_dt = real("previous_dt");
+  if (file.exists("/run/dt_hold_until_step"))
+    state.clock.hold_until_step = static_cast<long>(integer("dt_hold_until_step"));
   for (const std::string &name : file.members("/run/totals"))
     state.totals.push_back({name, file.readSmallReal("/run/totals/" + name).at(0)});
   return state;
@@ -178,7 +179,7 @@ CheckpointState readState(const Hdf5File &file) {
 std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &particles, const CheckpointState &state,
                             const Communicator &comm) {
   char name[64];
-  std::snprintf(name, sizeof name, "checkpoint_%07ld.h5", state.step);
+  std::snprintf(name, sizeof name, "checkpoint_%07ld.h5", state.clock.step);
   const std::string folder = output_dir + "/checkpoints", path = folder + "/" + name, partial = path + ".partial";
   std::error_code ec;
   if (comm.isRoot()) fs::create_directories(folder, ec);
@@ -191,7 +192,7 @@ std::string writeCheckpoint(const std::string &output_dir, const ParticleSet &pa
   } catch (const Error &e) {
     if (comm.isRoot()) fs::remove(partial, ec);
     const std::vector<fs::path> kept = checkpointsIn(folder);
-    throw Error("checkpoint at step " + std::to_string(state.step) + " not written: " + e.what() + "; " +
+    throw Error("checkpoint at step " + std::to_string(state.clock.step) + " not written: " + e.what() + "; " +
                 (kept.empty() ? std::string("there is no earlier checkpoint")
                               : "the newest complete checkpoint stays " + kept.back().string()));
   }

@@ -24,6 +24,7 @@
 // the close checked on all ranks), so a crash or a full disk while writing leaves the previous
 // checkpoint as the latest one; a failed write removes its partial file.
 #include "core/communicator.hpp"
+#include "core/time_step_state.hpp"
 #include "particles/particle_set.hpp"
 
 #include <cstdint>
@@ -44,19 +45,13 @@ struct NamedValue {
 };
 
 struct CheckpointState {
-  double time = 0.0;
-  long step = 0;
+  TimeStepState clock; ///< time, step and the next step's dt with its origin, previous dt and hold
   int partitions = 0;
   long last_partition_step = 0;
   std::vector<int> cell_owner;  ///< empty when the rank count differs from the writer's
   std::vector<NamedValue> totals; ///< the run loop's running totals, opaque here
   double spacing = 0.0, dt = 0.0; ///< of the case that wrote it: a restart must use the same
   int dimensions = 3;             ///< tank.dimensions of the case that wrote it (3 in files without it)
-  double step_dt = 0.0;           ///< the time step the next step takes (Courant limit)
-  double dt_origin_time = 0.0;    ///< where step_dt took its value (time = origin + steps dt)
-  long dt_origin_step = 0;
-  double previous_dt = 0.0;       ///< the dt of the step that ended here (the source of eq. 8 needs it)
-  long dt_hold_until_step = 0;    ///< step_dt may not rise before this step (a retried step's dt)
   bool same_layout = false;     ///< read on the writer's number of ranks, with its owner map
 };
 

@@ -446,17 +446,17 @@ void SimulationRun::restore() {
     throw ConfigError("-restart: " + path + " was written by a run with tank.dimensions " +
                       std::to_string(state.dimensions) + "; this run has " + std::to_string(m_config.dimensions) +
                       " (it must stay the same)");
-  if (state.time > m_config.time_end * (1 + 1e-12))
-    throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.time) +
+  if (state.clock.time > m_config.time_end * (1 + 1e-12))
+    throw ConfigError("-restart: the checkpoint is at t = " + std::to_string(state.clock.time) +
                       " s, beyond time.end; give a later -time_end");
   m_loop.unpack(state.totals, path);
   m_stepper.timers().addEarlier(m_loop.stage_seconds);
   m_stepper.restore(std::move(particles), state);
   rootCollective(m_comm, [&] {
-    if (m_index) m_index->restore(state.step);
+    if (m_index) m_index->restore(state.clock.step);
   });
   if (m_comm.isRoot()) {
-    std::printf("mpslosh: restart from %s at step %ld, t = %g s (%s)\n", path.c_str(), state.step, state.time,
+    std::printf("mpslosh: restart from %s at step %ld, t = %g s (%s)\n", path.c_str(), state.clock.step, state.clock.time,
                 state.same_layout ? "same ranks and cells" : "re-partitioned for this rank count");
     std::fflush(stdout);
   }
@@ -613,7 +613,7 @@ std::string SimulationRun::saveLastGoodStep() {
   with_totals.totals = saved.pack(m_stepper.timers().allSeconds());
   const std::string path = writeCheckpoint(m_config.output_dir, m_stepper.lastGoodParticles(), with_totals, m_comm);
   std::ostringstream s;
-  s << "the last good step (" << state.step << ", t = " << state.time << " s) is in " << path
+  s << "the last good step (" << state.clock.step << ", t = " << state.clock.time << " s) is in " << path
     << ": continue from it with -restart " << path << " (time.dt and time.courant may change on a restart)";
   return s.str();
 }

@@ -4,6 +4,7 @@
 // the largest fluid speed), a slow rise, a failed step's halving and hold, and the last step cut
 // to land on time.end. It knows no particles: TimeStepper hands it the step's largest speed.
 #include "config/case_config.hpp"
+#include "core/time_step_state.hpp"
 
 namespace mps {
 
@@ -17,19 +18,6 @@ struct TimeStepLimits {
   double time_end = 0.0;
 
   static TimeStepLimits fromCase(const CaseConfig &config);
-};
-
-/// The clock's whole state: what a checkpoint keeps and a retry goes back to.
-struct TimeStepState {
-  double time = 0.0;
-  long step = 0;
-  double dt = 0.0;          ///< the next step's dt
-  double previous_dt = 0.0; ///< the dt of the last step taken (the step that left u^n)
-  /// Time and step where dt took its value: t = origin time + (step - origin step) dt, so a run
-  /// at a fixed dt has t = step dt exactly.
-  double origin_time = 0.0;
-  long origin_step = 0;
-  long hold_until_step = 0; ///< dt may not rise before this step (after a retry)
 };
 
 class TimeStepController {

@@ -18,19 +18,6 @@ std::string at(long step, double time) {
   return s.str();
 }
 
-/// The clock's part of a checkpoint's state.
-TimeStepState clockState(const CheckpointState &state) {
-  TimeStepState clock;
-  clock.time = state.time;
-  clock.step = state.step;
-  clock.dt = state.step_dt;
-  clock.previous_dt = state.previous_dt;
-  clock.origin_time = state.dt_origin_time;
-  clock.origin_step = state.dt_origin_step;
-  clock.hold_until_step = state.dt_hold_until_step;
-  return clock;
-}
-
 } // namespace
 
 TimeStepper::TimeStepper(const CaseConfig &config, const Communicator &comm)
@@ -184,7 +171,7 @@ void TimeStepper::rememberStepStart() {
 double TimeStepper::retryWithHalfStep() {
   const CheckpointState &start = m_last_good_state;
   m_particles.copyOwnedFrom(m_last_good_particles);
-  m_clock.retryFrom(clockState(start));
+  m_clock.retryFrom(start.clock);
   // the failed step may have repartitioned: the restored particles belong to the owner map
   // they were saved under, and the next migration may reach neighbour ranks only
   m_balancer.adopt(start.cell_owner, start.partitions, start.last_partition_step);
@@ -236,26 +223,19 @@ TankPose TimeStepper::pose() const {
 
 CheckpointState TimeStepper::checkpointState() const {
   CheckpointState state;
-  state.time = m_clock.time();
-  state.step = m_clock.step();
+  state.clock = m_clock.state();
   state.partitions = m_balancer.partitions();
   state.last_partition_step = m_balancer.lastPartitionStep();
   state.cell_owner = m_decomposition.owners();
   state.spacing = m_config.spacing;
   state.dimensions = m_config.dimensions;
   state.dt = m_config.dt;
-  const TimeStepState &clock = m_clock.state();
-  state.step_dt = clock.dt;
-  state.dt_origin_time = clock.origin_time;
-  state.dt_origin_step = clock.origin_step;
-  state.dt_hold_until_step = clock.hold_until_step;
-  state.previous_dt = clock.previous_dt;
   return state;
 }
 
 void TimeStepper::restore(ParticleSet particles, const CheckpointState &state) {
   m_particles = std::move(particles);
-  m_clock.restore(clockState(state));
+  m_clock.restore(state.clock);
   ++m_restores;
   if (state.same_layout && state.cell_owner.size() == m_decomposition.cellCount()) {
     m_balancer.adopt(state.cell_owner, state.partitions, state.last_partition_step);

@@ -137,16 +137,16 @@ TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in
   markById(d.owned, 30.0);
   const std::string dir = scratchFolder(d.comm, "checkpoint");
   CheckpointState state;
-  state.time = 1.5;
-  state.step = 300;
+  state.clock.time = 1.5;
+  state.clock.step = 300;
   state.partitions = 2;
   state.last_partition_step = 120;
   state.cell_owner = d.decomposition.owners();
   state.totals = {{"a", 1.0}, {"b", 2.0}, {"c", 3.0}}; // read back in name order
   state.spacing = 0.025;
-  state.step_dt = 7e-4;
-  state.dt_origin_step = 250;
-  state.previous_dt = 8e-4;
+  state.clock.dt = 7e-4;
+  state.clock.origin_step = 250;
+  state.clock.previous_dt = 8e-4;
   for (std::size_t i = 0; i < d.owned.ownedCount(); ++i) // the balance's flag, so a restart weighs as the run did
     d.owned.nearWater()[i] = d.owned.globalId()[i] % 3 == 0 ? 1 : 0;
   const std::string path = writeCheckpoint(dir, d.owned, state, d.comm);
@@ -155,15 +155,15 @@ TEST_CASE("a checkpoint read on the same ranks gives every rank its particles in
   ParticleSet back;
   const CheckpointState read = readCheckpoint(path, back, d.comm);
   CHECK(read.same_layout);
-  CHECK(read.step == 300);
-  CHECK(read.time == 1.5);
+  CHECK(read.clock.step == 300);
+  CHECK(read.clock.time == 1.5);
   CHECK(read.partitions == 2);
   CHECK(read.last_partition_step == 120);
   CHECK(read.totals == state.totals);
   CHECK(read.spacing == 0.025);
-  CHECK(read.step_dt == 7e-4);
-  CHECK(read.dt_origin_step == 250);
-  CHECK(read.previous_dt == 8e-4);
+  CHECK(read.clock.dt == 7e-4);
+  CHECK(read.clock.origin_step == 250);
+  CHECK(read.clock.previous_dt == 8e-4);
   CHECK(allRanks(d.comm, read.cell_owner == state.cell_owner));
   const std::size_t n = d.owned.ownedCount();
   bool same = back.ownedCount() == n;
