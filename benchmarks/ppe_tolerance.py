@@ -33,7 +33,7 @@ def run(args, rtol, out):
     with open(out + ".log", "w") as log:
         if subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env) != 0:
             sys.exit(f"ppe_tolerance: the run at rtol {rtol} failed: see {out}.log")
-    stage = iterations = None
+    stage = None
     solves = applies = 0
     for line in open(out + ".logview"):
         words = line.split()
