@@ -120,11 +120,36 @@ public:
     return false;
   }
 
-  /// Calls visit(j, position of j) for every particle in the bins near bin c that can hold a neighbour.
-  template <class F> void forEachNear(const std::array<int, 3> &c, F &&visit) const {
+  /// Writes every particle other than i in the bins near c at a squared distance from pi not
+  /// at or beyond wide2 into wide[count_wide ...], and those also under narrow2 into
+  /// narrow[count_narrow ...] (when narrow is not null), in the bins' order, growing the buffers
+  /// as needed and advancing the counts. Each candidate is written and then kept or overwritten
+  /// by counting the test's outcome, so that the loop takes no branch on it.
+  void collectNear(const std::array<int, 3> &c, std::size_t i, const Vec3 &pi, double wide2, double narrow2,
+                   std::vector<std::int32_t> &wide, std::size_t &count_wide, std::vector<std::int32_t> *narrow,
+                   std::size_t &count_narrow) const {
+    const std::int32_t self = static_cast<std::int32_t>(i);
     forEachRun(c, [&](int x0, int x1, int y, int z) {
-      for (std::int64_t s = m_start[flat({x0, y, z})]; s < m_start[flat({x1, y, z}) + 1]; ++s)
-        visit(m_sorted[s], m_sorted_position[s]);
+      const std::int64_t s0 = m_start[flat({x0, y, z})], s1 = m_start[flat({x1, y, z}) + 1];
+      const std::size_t run = static_cast<std::size_t>(s1 - s0);
+      if (wide.size() < count_wide + run) wide.resize(2 * (count_wide + run));
+      if (narrow && narrow->size() < count_narrow + run) narrow->resize(2 * (count_narrow + run));
+      std::int32_t *out_wide = wide.data() + count_wide;
+      std::int32_t *out_narrow = narrow ? narrow->data() + count_narrow : nullptr;
+      std::size_t kept_wide = 0, kept_narrow = 0;
+      for (std::int64_t s = s0; s < s1; ++s) {
+        const std::int32_t j = m_sorted[s];
+        const double r2 = norm2(m_sorted_position[s] - pi);
+        const bool other = j != self;
+        out_wide[kept_wide] = j;
+        kept_wide += static_cast<std::size_t>(other & !(r2 >= wide2)); // a NaN distance is kept, as a neighbour
+        if (out_narrow) {
+          out_narrow[kept_narrow] = j;
+          kept_narrow += static_cast<std::size_t>(other & (r2 < narrow2));
+        }
+      }
+      count_wide += kept_wide;
+      count_narrow += kept_narrow;
       return false;
     });
   }
@@ -151,7 +176,7 @@ public:
     return h;
   }
 
-  /// True when a bin that forEachNear(c) visits holds one of the particles `holding` counts:
+  /// True when a bin that collectNear(c) visits holds one of the particles `holding` counts:
   /// none in the cube of bins around c (8 look-ups) settles most, else one look-up per run of bins.
   bool anyNear(const std::array<int, 3> &c, const Holding &holding) const {
     const int reach = m_reach;
@@ -214,28 +239,24 @@ void buildRows(const std::vector<Vec3> &positions, std::size_t owned_count, doub
   out.has_row.assign(owned_count, 0);
   // at equal radii (the default's 2.1 l0 for both) the narrow list is the wide one: written once
   const bool same = narrow_radius >= wide_radius;
-  const std::size_t wide_guess = wide.index.size(), narrow_guess = narrow.index.size(); // last build's sizes
-  wide.index.clear();
-  narrow.index.clear();
-  wide.index.reserve(wide_guess + wide_guess / 8);
-  if (!same) narrow.index.reserve(narrow_guess + narrow_guess / 8);
+  // the index arrays serve as buffers up to the counts: the last build's sizes and a quarter
+  std::size_t count_wide = 0, count_narrow = 0;
+  wide.index.resize(wide.index.size() + wide.index.size() / 4 + 64);
+  if (!same) narrow.index.resize(narrow.index.size() + narrow.index.size() / 4 + 64);
+  std::vector<std::int32_t> *narrow_buffer = same ? nullptr : &narrow.index;
   for (std::size_t i = 0; i < owned_count; ++i) {
     const Vec3 &pi = positions[i];
     const auto cell = bins.cellOf(pi);
     const bool row = rules[i] == RowRule::Always || (rules[i] == RowRule::NearAlways && bins.anyNear(cell, anchored));
     if (row) {
       out.has_row[i] = 1;
-      bins.forEachNear(cell, [&](std::int32_t j, const Vec3 &pj) {
-        if (static_cast<std::size_t>(j) == i) return;
-        const double r2 = norm2(pj - pi);
-        if (r2 >= wide2) return;
-        wide.index.push_back(j);
-        if (!same && r2 < narrow2) narrow.index.push_back(j);
-      });
+      bins.collectNear(cell, i, pi, wide2, narrow2, wide.index, count_wide, narrow_buffer, count_narrow);
     }
-    wide.offset.push_back(static_cast<std::int64_t>(wide.index.size()));
-    if (!same) narrow.offset.push_back(static_cast<std::int64_t>(narrow.index.size()));
+    wide.offset.push_back(static_cast<std::int64_t>(count_wide));
+    if (!same) narrow.offset.push_back(static_cast<std::int64_t>(count_narrow));
   }
+  wide.index.resize(count_wide);
+  if (!same) narrow.index.resize(count_narrow);
   out.narrow_is_wide = same;
   if (same) {
     narrow.offset.assign(1, 0); // the last build's narrow rows, if the radii differed then
