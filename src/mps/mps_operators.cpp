@@ -129,42 +129,51 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
     // Khayyer & Gotoh (2011): C_i sum_j (P_j - P_i) W r_ij / r^2 with the corrective matrix
     // C_i = (sum_j W r_ij (x) r_ij / r^2)^-1: exact for a linear P on any particle set.
     // CorrectedMinimum sums P_j - min(P_i, P_j over the row) instead: every pair repels, as in
-    // eq. (5), at the price of exactness (the error is (P_i - min P) C_i sum W r_ij / r^2)
-    double base = p[i];
-    if (m_gradient_form == GradientForm::CorrectedMinimum)
-      for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
-        const std::size_t j = narrow.index[k];
-        const Vec3 rij = x[j] - x[i];
-        if (norm2(rij) >= m_wg.re * m_wg.re) continue; // rows may reach past re
-        const double pj = readOf(j, rij);
-        if (!outOfWater(kind[j], pj)) base = std::min(base, pj);
-      }
+    // eq. (5), at the price of exactness (the error is (P_i - min P) C_i sum W r_ij / r^2).
     // A repulsion over the whole row makes the lattice unstable to shear: a pair's repulsion has
     // a transverse part that pushes alternate layers of still water to slide further apart
     // (docs/validation.md, "Still water's slow instability"). The split form sums
     // (P_j - P_i) W r / r^2 + (P_i - min P) w_rep r / r^2, with w_rep of a shorter radius (only
     // pairs closer than it repel) or of the Wendland shape (a lattice stable to shear).
-    const bool split = m_gradient_form == GradientForm::CorrectedMinimum &&
-                       (m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel || m_wr.scale != 1.0);
-    const double repulsion = split ? p[i] - base : 0.0;
-    if (split) base = p[i];
-    Mat3 moment;
-    moment.a.fill(0.0);
-    Vec3 sum;
+    // One pass: the minimum is known at the row's end, so (P_i - min P) multiplies the sum of
+    // the repelling weights, sum_j W r / r^2 (whole row) or sum_j w_rep r / r^2 (split form).
+    const bool minimum = m_gradient_form == GradientForm::CorrectedMinimum;
+    const bool split = minimum && (m_wr.re < m_wg.re || m_wr.shape != RepulsionShape::Kernel || m_wr.scale != 1.0);
+    const double re2 = m_wg.re * m_wg.re;
+    double lowest = p[i];
+    // the moment sum_j W r_ij (x) r_ij / r^2, symmetric: its upper triangle
+    double moment_xx = 0, moment_xy = 0, moment_xz = 0, moment_yy = 0, moment_yz = 0, moment_zz = 0;
+    Vec3 relative; // sum_j (P_j - P_i) W r_ij / r^2
+    Vec3 repelling; // sum_j W r_ij / r^2, or sum_j w_rep r_ij / r^2 in the split form
     for (std::int64_t k = narrow.begin(i); k < narrow.end(i); ++k) {
       const std::size_t j = narrow.index[k];
       const Vec3 rij = x[j] - x[i];
       const double r2 = norm2(rij);
-      if (r2 <= 0 || r2 >= m_wg.re * m_wg.re) continue;
+      if (r2 >= re2) continue; // rows may reach past re
       const double pj = readOf(j, rij);
       if (outOfWater(kind[j], pj)) continue; // missing, as beyond a free surface: C_i renormalises
+      lowest = std::min(lowest, pj);
+      if (r2 <= 0) continue;
       const double r = std::sqrt(r2);
       const double w = m_wg(r) / r2;
-      sum += ((pj - base) * w) * rij;
-      if (split) sum += (repulsion * m_wr(r) / r2) * rij; // m_wr(r) = 0 beyond its radius
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) moment(a, b) += w * rij[a] * rij[b];
+      relative += ((pj - p[i]) * w) * rij;
+      if (minimum) repelling += ((split ? m_wr(r) / r2 : w)) * rij; // m_wr(r) = 0 beyond its radius
+      const Vec3 wr = w * rij;
+      moment_xx += wr[0] * rij[0];
+      moment_xy += wr[0] * rij[1];
+      moment_xz += wr[0] * rij[2];
+      moment_yy += wr[1] * rij[1];
+      moment_yz += wr[1] * rij[2];
+      moment_zz += wr[2] * rij[2];
     }
+    const Vec3 sum = minimum ? relative + (p[i] - lowest) * repelling : relative;
+    Mat3 moment;
+    moment(0, 0) = moment_xx;
+    moment(0, 1) = moment(1, 0) = moment_xy;
+    moment(0, 2) = moment(2, 0) = moment_xz;
+    moment(1, 1) = moment_yy;
+    moment(1, 2) = moment(2, 1) = moment_yz;
+    moment(2, 2) = moment_zz;
     // In the x-z plane no neighbour lies off it: the moment's y row and column are 0. A y entry
     // of the x-z block's scale leaves that block's inverse as it is and the y component 0.
     if (m_dimensions == 2) moment(1, 1) = 0.5 * (moment(0, 0) + moment(2, 2));

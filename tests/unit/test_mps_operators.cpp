@@ -267,3 +267,55 @@ TEST_CASE("a repulsion within l0 or of the Wendland shape does not push a sheare
   CHECK(-wendland.x < 0.0); // the Wendland shape's pair forces push the centre back
   CHECK(std::abs(wendland.z + rho_g) < 1e-8 * rho_g);
 }
+
+TEST_CASE("the corrected gradients match their sums evaluated term by term on a disordered block", "[gradient]") {
+  // Khayyer & Gotoh (2011)'s C_i sum_j (P_j - min P) W r_ij / r^2 (whole-row repulsion) and the
+  // split form sum_j (P_j - P_i) W r / r^2 + (P_i - min P) sum_j w_rep r / r^2 (w_rep of radius
+  // l0), summed here pair by pair from their definitions, on a lattice block moved off its sites
+  // (no symmetry to hide a missing term) under a pressure with x^2 and y z parts
+  const LatticeBlock block(3);
+  std::vector<Vec3> x = block.x;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] += 0.2 * l0 * Vec3{std::sin(1.7 * i), std::cos(2.3 * i), std::sin(0.9 * i + 0.4)};
+  const NeighborList list = test::neighborsOf(x, re_l, re_g);
+  std::vector<double> p(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) p[i] = 1000.0 + 5.0e5 * x[i].x * x[i].x + 3.0e5 * x[i].y * x[i].z + 300.0 * x[i].z;
+  const std::vector<ParticleKind> kind(x.size(), ParticleKind::Fluid);
+  const std::size_t c = block.c;
+  const KernelWeight w{re_g}, w_rep{l0};
+  double lowest = p[c];
+  Mat3 moment;
+  moment.a.fill(0.0);
+  Vec3 whole_row, relative, repelling;
+  const NeighborRows &rows = list.narrow();
+  for (std::int64_t k = rows.begin(c); k < rows.end(c); ++k) lowest = std::min(lowest, p[rows.index[k]]);
+  for (std::int64_t k = rows.begin(c); k < rows.end(c); ++k) {
+    const std::size_t j = rows.index[k];
+    const Vec3 r = x[j] - x[c];
+    const double r2 = norm2(r), weight = w(std::sqrt(r2)) / r2;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) moment(a, b) += weight * r[a] * r[b];
+    whole_row += ((p[j] - lowest) * weight) * r;
+    relative += ((p[j] - p[c]) * weight) * r;
+    repelling += (w_rep(std::sqrt(r2)) / r2) * r;
+  }
+  // C_i s by Cramer's rule: the columns of the moment with s in place of one of them
+  auto det = [](const Vec3 &a, const Vec3 &b, const Vec3 &d) { return dot(a, cross(b, d)); };
+  const Vec3 c0{moment(0, 0), moment(1, 0), moment(2, 0)}, c1{moment(0, 1), moment(1, 1), moment(2, 1)},
+      c2{moment(0, 2), moment(1, 2), moment(2, 2)};
+  auto solve = [&](const Vec3 &s) {
+    const double d = det(c0, c1, c2);
+    return Vec3{det(s, c1, c2) / d, det(c0, s, c2) / d, det(c0, c1, s) / d};
+  };
+  const Vec3 expected_whole = solve(whole_row), expected_split = solve(relative + (p[c] - lowest) * repelling);
+  const Vec3 none{};
+  const Vec3 got_whole =
+      MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum).pressureGradient(x, p, kind, rows, c, none);
+  const Vec3 got_split =
+      MpsOperators(l0, re_g, re_l, GradientForm::CorrectedMinimum, l0).pressureGradient(x, p, kind, rows, c, none);
+  INFO("whole row " << got_whole.x << " " << got_whole.y << " " << got_whole.z << " against " << expected_whole.x
+                    << " " << expected_whole.y << " " << expected_whole.z);
+  CHECK(norm(got_whole - expected_whole) < 1e-10 * norm(expected_whole));
+  CHECK(norm(got_split - expected_split) < 1e-10 * norm(expected_split));
+  CHECK(norm(expected_split - expected_whole) > 1e-3 * norm(expected_whole)); // the two forms differ here
+}
