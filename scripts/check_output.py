@@ -10,7 +10,9 @@ Needs numpy and h5py: run with Debian's /usr/bin/python3 (python3-numpy, python3
   check_output.py paraview --out DIR
       runs the case, opens fields.xmf with ParaView (pvpython scripts/paraview_read.py) and
       compares its point counts and pressure range of the last step with the HDF5 data and
-      summary.json.
+      summary.json, and its points with the HDF5 tank-frame positions moved by the output's
+      pose (output.frame earth, the default) or as they are (tank): fluid and wall sums of
+      coordinates, and the tank outline's corners.
   check_output.py restart --out DIR
       runs 0 -> T, then 0 -> T/2 and a restart -> T into one folder, on --ranks ranks: the
       final particle states must be bitwise equal and the probe histories identical; then a
@@ -40,7 +42,8 @@ import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
-from mpslosh_py.readers import checkpoint_particles, fields_index, output_fields, probe_matrix, read_summary
+from mpslosh_py.readers import (checkpoint_particles, fields_index, output_fields, probe_matrix, read_resolved,
+                                read_summary)
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_mpi_yield_when_idle="1")
@@ -145,6 +148,46 @@ def check_paraview(args):
     if dimensions == 2:
         y_min, y_max = fluid["bounds"][2], fluid["bounds"][3]
         checks.append(("2D: ParaView's fluid points all lie in one x-z plane", y_min == y_max, f"y in [{y_min}, {y_max}]"))
+    return checks + check_paraview_frame(args.out, seen["leaves"], last, dimensions)
+
+
+def tank_corners(size, dimensions):
+    """The tank outline's corners as fields.xmf lists them (tank frame)."""
+    lx, ly, lz = size
+    if dimensions == 2:
+        y = 0.5 * ly
+        return np.array([[0, y, 0], [lx, y, 0], [lx, y, lz], [0, y, lz]], dtype=float)
+    return np.array([[0, 0, 0], [lx, 0, 0], [lx, ly, 0], [0, ly, 0], [0, 0, lz], [lx, 0, lz], [lx, ly, lz],
+                     [0, ly, lz]], dtype=float)
+
+
+def check_paraview_frame(folder, leaves, last, dimensions):
+    """ParaView's points against the HDF5 tank-frame positions of the last output, moved by its
+    pose X = c + T + R (r - c) in the earth frame: fluid and wall coordinate sums, tank corners."""
+    config = read_resolved(os.path.join(folder, "case_resolved.yaml"))
+    frame = config.get("output", {}).get("frame", "earth")
+    fluid_r, _, wall_r, _, pose = output_fields(folder, last)
+    rotation, center = np.reshape(pose["rotation"], (3, 3)), pose["center"]
+
+    def shown(r):
+        return center + pose["translation"] + (r - center) @ rotation.T if frame == "earth" else r
+
+    size = [config["tank"][k] for k in ("length", "width", "height")]
+    expected = {"fluid": shown(fluid_r).sum(axis=0), "wall": shown(wall_r).sum(axis=0)}
+    angle = np.degrees(np.arccos(np.clip((np.trace(rotation) - 1) / 2, -1, 1)))
+    print(f"paraview: frame {frame}, tank turned {angle:.3f} deg, moved {np.linalg.norm(pose['translation']):.4f} m")
+    checks = []
+    for leaf, name in zip(leaves, ("fluid", "wall")):
+        got = np.array(leaf["points_sum"])
+        scale = max(1.0, float(np.abs(expected[name]).max()))
+        checks.append((f"{frame} frame: ParaView's {name} points = the HDF5 positions as shown (sums)",
+                       np.allclose(got, expected[name], rtol=0, atol=1e-9 * scale), f"{got} vs {expected[name]}"))
+    corners = shown(tank_corners(size, dimensions))
+    tank = leaves[2] if len(leaves) > 2 else {}
+    got = np.array(tank.get("corners") or [])
+    checks.append((f"{frame} frame: ParaView's tank corners = the outline as shown",
+                   got.shape == corners.shape and np.allclose(got, corners, rtol=0, atol=1e-9),
+                   f"{got.tolist()[:2]} vs {corners.tolist()[:2]}"))
     return checks
 
 

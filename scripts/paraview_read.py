@@ -1,8 +1,9 @@
 """Opens an mpslosh output folder's fields.xmf with ParaView and prints what it read, as JSON.
 
 Run with ParaView's Python:  pvpython scripts/paraview_read.py OUTPUT_DIR
-Prints {"reader", "times", "last_time", "leaves": [{"points", "cells", "bounds", "pressure_range"}, ...]}
-for the last time step, the leaves in the order of the grids in the file (fluid, wall, tank:
+Prints {"reader", "times", "last_time", "leaves": [{"points", "cells", "bounds", "pressure_range",
+"points_sum", "corners"}, ...]} for the last time step (points_sum: the sum of the points'
+coordinates; corners: the points themselves where a leaf has at most 8, the tank outline), the leaves in the order of the grids in the file (fluid, wall, tank:
 Xdmf3ReaderS reads a spatial collection as unnamed pieces). Used by
 scripts/check_output.py paraview to check the XDMF with a real reader.
 """
@@ -12,6 +13,7 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import UpdatePipeline, Xdmf3ReaderS
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 
 def leaves(data, found):
@@ -26,9 +28,12 @@ def leaves(data, found):
             leaves(data.GetPiece(i), found)
     else:
         pressure = data.GetPointData().GetArray("pressure")
+        points = vtk_to_numpy(data.GetPoints().GetData()) if data.GetNumberOfPoints() else None
         found.append({"points": data.GetNumberOfPoints(), "cells": data.GetNumberOfCells(),
                       "bounds": list(data.GetBounds()),
-                      "pressure_range": list(pressure.GetRange()) if pressure else None})
+                      "pressure_range": list(pressure.GetRange()) if pressure else None,
+                      "points_sum": points.sum(axis=0).tolist() if points is not None else None,
+                      "corners": points.tolist() if points is not None and len(points) <= 8 else None})
     return found
 
 

@@ -17,7 +17,8 @@ import textwrap
 
 SCRIPTS_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
-# subcommand: script in SCRIPTS_DIR (paraview_read.py is left out: pvpython runs it, for check_output.py)
+# subcommand: script in SCRIPTS_DIR (paraview_read.py is left out: pvpython runs it, for check_output.py;
+# snapshot needs a python3 that imports paraview, Debian's python3-paraview)
 COMMANDS = {
     "validate": "validate.py",
     "plot": "plot_probes.py",
@@ -35,6 +36,7 @@ COMMANDS = {
     "pressure-profile": "pressure_profile.py",
     "lattice-stability": "lattice_stability.py",
     "check-output": "check_output.py",
+    "snapshot": "paraview_snapshot.py",
     "make-impact-reference": "make_impact_reference.py",
     "make-spheric10-motion": "make_spheric10_motion.py",
     "make-surge-pulse-motion": "make_surge_pulse_motion.py",

@@ -105,6 +105,7 @@ struct CaseConfig {
   std::string output_dir;
   double output_every = 0.0;
   std::vector<std::string> output_fields; ///< besides position: velocity, pressure, number_density, kind, owner, id
+  OutputFrame output_frame = OutputFrame::Earth; ///< output.frame: the frame fields.xmf shows
   double checkpoint_every = 0.0;          ///< s; 0: only at the end and on SIGTERM/SIGUSR1
   int checkpoint_keep = 0;                ///< newest checkpoints kept in OUTPUT_DIR/checkpoints
   double checkpoint_wall_minutes = 0.0;   ///< a checkpoint after this much wall time since the last (0: off)

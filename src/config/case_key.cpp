@@ -288,6 +288,14 @@ void addOutput(std::vector<CaseKey> &keys) {
     return std::vector<KeyedValue>{{"output.fields", all}};
   };
   keys.push_back(fields);
+  keys.push_back(boundChoice(choice("output.frame", "earth",
+                                    {{"earth", "fields.xmf shows the particles and the tank outline where the tank is: "
+                                               "positions moved by the tank's pose, velocities (relative to the tank) "
+                                               "turned into the earth's axes, written beside the tank-frame ones"},
+                                     {"tank", "fields.xmf shows the tank frame: the tank stands still on screen"}},
+                                    "the frame ParaView shows the field output in"),
+                             std::vector<OutputFrame>{OutputFrame::Earth, OutputFrame::Tank},
+                             [](auto &c) -> auto & { return c.output_frame; }));
   keys.push_back(bound(number("output.checkpoint_every", "s", 0.0, nonNegative(),
                               "checkpoint interval in simulated time (0: only at the end, on SIGTERM/SIGUSR1 and every "
                               "`output.checkpoint_wall_minutes`)"),

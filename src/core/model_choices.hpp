@@ -109,6 +109,11 @@ constexpr double collisionShare(CollisionRelaxation relaxation, double dt, doubl
   return relaxation == CollisionRelaxation::Step || dt >= tau ? 1.0 : dt / tau;
 }
 
+/// The frame the field output's XDMF shows the particles in (output.frame): the earth frame
+/// (X = c + T + R (r - c), the tank drawn where it is) or the tank's own. The HDF5 files hold the
+/// tank-frame positions and velocities either way; the earth frame adds them moved by the pose.
+enum class OutputFrame { Earth, Tank };
+
 /// How the cells are assigned to ranks (parallel/cell_partition.hpp).
 enum class Partitioner { Metis, Slabs };
 

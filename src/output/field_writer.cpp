@@ -48,9 +48,9 @@ std::string outputFileName(const std::string &stem, long step) {
   return name;
 }
 
-FieldWriter::FieldWriter(const std::string &output_dir, const FieldSelection &fields, double n0,
+FieldWriter::FieldWriter(const std::string &output_dir, const FieldSelection &fields, OutputFrame frame, double n0,
                          const Communicator &comm)
-    : m_dir(output_dir), m_fields(fields), m_n0(n0), m_comm(comm) {
+    : m_dir(output_dir), m_fields(fields), m_frame(frame), m_n0(n0), m_comm(comm) {
   std::string problem;
   if (comm.isRoot()) {
     std::error_code ec;
@@ -73,13 +73,14 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
   record.walls_file = m_walls_file;
   record.wall_count = m_wall_count;
   Hdf5File file(m_dir + "/" + record.step_file, Hdf5File::Mode::Create, m_comm);
-  // an upper bound: every field, 64 KiB of HDF5 metadata
-  const std::uint64_t rows = static_cast<std::uint64_t>(m_fluid_count) * (3 * 8 + 3 * 8 + 8 + 8 + 1 + 4 + 8) +
-                             static_cast<std::uint64_t>(m_wall_count) * (8 + 1);
+  // an upper bound: every field (the earth frame's three more), 64 KiB of HDF5 metadata
+  const std::uint64_t rows = static_cast<std::uint64_t>(m_fluid_count) * (4 * 3 * 8 + 8 + 8 + 1 + 4 + 8) +
+                             static_cast<std::uint64_t>(m_wall_count) * (3 * 8 + 8 + 1);
   file.reserve(rows + rows / 64 + 65536);
   double local_bytes = 0.0; // this rank's rows; summed over the ranks below
   writeFluid(file, particles, local_bytes);
   writeWallState(file, particles, local_bytes);
+  if (m_frame == OutputFrame::Earth) writeEarthFrame(file, particles, pose, local_bytes);
   record.bytes = m_comm.sum(local_bytes);
   file.createGroup("/tank");
   const Mat3 &r = pose.rotation;
@@ -142,6 +143,18 @@ void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, d
   if (m_fields.kind)
     bytes += writeColumn<std::uint8_t>(file, "/wall/kind", wall,
                                        [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 3 : 2); });
+}
+
+void FieldWriter::writeEarthFrame(Hdf5File &file, const ParticleSet &particles, const TankPose &pose,
+                                  double &bytes) const {
+  const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
+  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+  const auto &x = particles.position();
+  bytes += writeVectors(file, "/fluid/position_earth", fluid, [&](std::size_t i) { return pose.toEarth(x[i]); });
+  if (m_fields.velocity)
+    bytes += writeVectors(file, "/fluid/velocity_earth", fluid,
+                          [&](std::size_t i) { return pose.rotation * particles.velocity()[i]; });
+  bytes += writeVectors(file, "/wall/position_earth", wall, [&](std::size_t i) { return pose.toEarth(x[i]); });
 }
 
 void FieldWriter::writeWalls(const ParticleSet &particles, long step) {

@@ -6,13 +6,18 @@
 // Step file:   /fluid/position (N,3), velocity (N,3), pressure, number_density_ratio,
 //              kind (0 fluid, 1 fluid on the free surface), owner, id  -- as output.fields asks;
 //              /wall/pressure, /wall/kind (2 wall, 3 wall marked dry/surface)  -- first wall layer;
-//              /tank/rotation (3x3, tank axes to earth), translation, center, euler_angles, time.
+//              /tank/rotation (3x3, tank axes to earth), translation, center, euler_angles, time;
+//              in the earth frame (OutputFrame::Earth) also /fluid/position_earth (N,3) and
+//              /wall/position_earth (M,3), X = c + T + R (r - c), and /fluid/velocity_earth (N,3),
+//              R u: the velocity relative to the tank in the earth's axes.
 // Walls file:  /wall/position (M,3), /wall/id, and the Polyvertex connectivities 0..N-1 of the
 //              fluid and 0..M-1 of the walls, which ParaView needs (platform notes).
 // The walls file holds the walls in the order the ranks hold them; wall particles never move,
 // so that order only changes when the cells are re-partitioned: the caller then passes a new
-// layout number and a new walls file is written. Positions are in the tank frame.
+// layout number and a new walls file is written. /fluid/position, /fluid/velocity and
+// /wall/position are in the tank frame.
 #include "core/communicator.hpp"
+#include "core/model_choices.hpp"
 #include "core/vec3.hpp"
 #include "particles/particle_set.hpp"
 
@@ -30,6 +35,9 @@ struct TankPose {
   double time = 0.0;
   Mat3 rotation;
   Vec3 translation, center, euler_angles;
+
+  /// A tank-frame point in the earth frame.
+  Vec3 toEarth(const Vec3 &r) const { return center + translation + rotation * (r - center); }
 };
 
 /// What an output wrote, for the XDMF index.
@@ -44,7 +52,8 @@ struct FieldOutputRecord {
 
 class FieldWriter {
 public:
-  FieldWriter(const std::string &output_dir, const FieldSelection &fields, double n0, const Communicator &comm);
+  FieldWriter(const std::string &output_dir, const FieldSelection &fields, OutputFrame frame, double n0,
+              const Communicator &comm);
 
   /// Writes the owned particles' fields (collective). `wall_layout` changes when the wall
   /// particles' order on the ranks changed (a repartition or a restart).
@@ -55,9 +64,11 @@ private:
   /// Each adds this rank's bytes written to `bytes`.
   void writeFluid(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
   void writeWallState(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
+  void writeEarthFrame(class Hdf5File &file, const ParticleSet &particles, const TankPose &pose, double &bytes) const;
 
   std::string m_dir;
   FieldSelection m_fields;
+  OutputFrame m_frame;
   double m_n0;
   Communicator m_comm;
   int m_wall_layout = -1;

@@ -4,7 +4,10 @@
 // grids: "fluid" and "wall" (Polyvertex with an explicit connectivity, datasets by HDF5 paths
 // relative to the .xmf) and "tank" (the tank box as one hexahedron; in a 2D run the tank's
 // rectangle in the particles' x-z plane, y = width / 2, as one quadrilateral). The tank pose of each
-// output is in the step file (/tank/...) and in an Information element of its grid.
+// output is in the step file (/tank/...) and in an Information element of its grid. In the earth
+// frame (OutputFrame::Earth) the grids read the step file's position_earth and velocity_earth
+// and the tank's corners are moved by the output's pose; in the tank frame they read the
+// tank-frame datasets and the tank stands at the origin.
 //
 // Rank 0 only (a failure throws on rank 0 only: the caller makes it collective). After every output the whole descriptor is written to a temporary file and
 // renamed over fields.xmf, so a reader always sees a complete file that ends at the last
@@ -20,7 +23,8 @@ namespace mps {
 class XdmfWriter {
 public:
   /// \param dimensions 3, or 2: the tank drawn as the rectangle of the x-z plane
-  XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size, int dimensions = 3);
+  XdmfWriter(const std::string &output_dir, const FieldSelection &fields, const Vec3 &tank_size, int dimensions = 3,
+             OutputFrame frame = OutputFrame::Tank);
 
   /// Adds an output and rewrites fields.xmf; appends it to fields_index.csv.
   void add(const FieldOutputRecord &record, const TankPose &pose);
@@ -37,12 +41,13 @@ private:
   void writeDescriptor() const;
   void writeIndex() const;
   std::string grids(const Entry &entry) const;
-  std::string tankGrid() const;
+  std::string tankGrid(const TankPose &pose) const;
 
   std::string m_dir;
   FieldSelection m_fields;
   Vec3 m_tank_size;
   int m_dimensions;
+  OutputFrame m_frame;
   std::vector<Entry> m_records;
 };
 

@@ -390,9 +390,11 @@ public:
     m_totals.dummy = m_stepper.globalCount(ParticleKind::Dummy);
     writeResolvedCase(config, m_stepper.solverSettings(), comm);
     if (config.output_every > 0) {
-      m_writer = std::make_unique<FieldWriter>(config.output_dir, m_fields, m_stepper.operators().reference().n0_gradient,
-                                               comm);
-      if (comm.isRoot()) m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size, config.dimensions);
+      m_writer = std::make_unique<FieldWriter>(config.output_dir, m_fields, config.output_frame,
+                                               m_stepper.operators().reference().n0_gradient, comm);
+      if (comm.isRoot())
+        m_index = std::make_unique<XdmfWriter>(config.output_dir, m_fields, config.tank_size, config.dimensions,
+                                               config.output_frame);
     }
     if (!config.restart.empty()) restore();
     m_recorder = std::make_unique<ProbeRecorder>(config.output_dir + "/probes.csv", config.probes, config.gauges, comm,

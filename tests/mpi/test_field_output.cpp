@@ -51,7 +51,7 @@ TEST_CASE("the HDF5 fields read back equal the particles in memory", "[output]")
   const double n0 = 30.0;
   markById(d.owned, n0);
   const std::string dir = scratchFolder(d.comm, "field_output");
-  FieldWriter writer(dir, FieldSelection{}, n0, d.comm);
+  FieldWriter writer(dir, FieldSelection{}, OutputFrame::Tank, n0, d.comm);
   TankPose pose;
   pose.time = 0.25;
   const FieldOutputRecord record = writer.write(d.owned, pose, 7, 0);
@@ -111,11 +111,61 @@ TEST_CASE("the HDF5 fields read back equal the particles in memory", "[output]")
   CHECK(file.rowCount("/wall/pressure") == wall_total);
 }
 
+TEST_CASE("the earth frame's datasets are the tank-frame ones moved by the pose", "[output]") {
+  // a pitch of 0.3 rad about y through a centre off the origin, and a translation: every fluid
+  // particle's position_earth is c + T + R (r - c) and velocity_earth R u, found by id; the
+  // tank-frame datasets stay as they are; the walls' earth positions have one row per wall
+  Distributed d(Partitioner::Metis);
+  const double n0 = 30.0;
+  markById(d.owned, n0);
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
+    d.owned.velocity()[i] = Vec3{0.1, -0.2, 0.3} + 1e-3 * static_cast<double>(d.owned.globalId()[i] % 7) * Vec3{1, 1, 1};
+  const std::string dir = scratchFolder(d.comm, "field_output_earth");
+  FieldWriter writer(dir, FieldSelection{}, OutputFrame::Earth, n0, d.comm);
+  TankPose pose;
+  pose.time = 0.5;
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  pose.rotation.a = {c, 0, s, 0, 1, 0, -s, 0, c};
+  pose.translation = {0.1, -0.2, 0.05};
+  pose.center = {0.5, 0.2, 0.1};
+  const FieldOutputRecord record = writer.write(d.owned, pose, 3, 0);
+  Hdf5File file(dir + "/" + record.step_file, Hdf5File::Mode::Read, d.comm);
+  const std::int64_t rows = file.rowCount("/fluid/id");
+  std::vector<std::int64_t> id;
+  std::vector<double> position, earth, velocity_earth;
+  file.readRows("/fluid/id", 0, rows, id);
+  file.readRows("/fluid/position", 0, rows, position, 3);
+  file.readRows("/fluid/position_earth", 0, rows, earth, 3);
+  file.readRows("/fluid/velocity_earth", 0, rows, velocity_earth, 3);
+  std::map<GlobalId, std::size_t> mine;
+  for (std::size_t i = 0; i < d.owned.ownedCount(); ++i)
+    if (d.owned.isFluid(i)) mine[d.owned.globalId()[i]] = i;
+  std::size_t matched = 0, wrong = 0;
+  double moved = 0.0; // how far the pose moved a particle: the test would pass on an identity otherwise
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const auto it = mine.find(id[r]);
+    if (it == mine.end()) continue;
+    ++matched;
+    const Vec3 &x = d.owned.position()[it->second], &u = d.owned.velocity()[it->second];
+    const Vec3 X = pose.center + pose.translation + pose.rotation * (x - pose.center), U = pose.rotation * u;
+    const Vec3 got{earth[3 * r], earth[3 * r + 1], earth[3 * r + 2]};
+    const Vec3 got_u{velocity_earth[3 * r], velocity_earth[3 * r + 1], velocity_earth[3 * r + 2]};
+    const Vec3 tank{position[3 * r], position[3 * r + 1], position[3 * r + 2]};
+    moved = std::max(moved, norm(got - tank));
+    wrong += !(norm(got - X) < 1e-14 && norm(got_u - U) < 1e-14 && norm(tank - x) == 0.0);
+  }
+  INFO("rank " << d.comm.rank() << ": " << matched << " of " << mine.size() << " found, " << wrong << " differ");
+  CHECK(allRanks(d.comm, matched == mine.size() && wrong == 0));
+  CHECK(allRanks(d.comm, mine.empty() || moved > 0.01));
+  const std::int64_t wall_total = d.comm.sum(static_cast<std::int64_t>(d.owned.countOwned(ParticleKind::Wall)));
+  CHECK(file.rowCount("/wall/position_earth") == wall_total);
+}
+
 TEST_CASE("output.fields leaves out what the case does not ask for", "[output]") {
   Distributed d(Partitioner::Slabs);
   const std::string dir = scratchFolder(d.comm, "field_selection");
   FieldSelection only_pressure{false, true, false, false, false, false};
-  FieldWriter writer(dir, only_pressure, 30.0, d.comm);
+  FieldWriter writer(dir, only_pressure, OutputFrame::Tank, 30.0, d.comm);
   const FieldOutputRecord record = writer.write(d.owned, TankPose{}, 0, 0);
   Hdf5File file(dir + "/" + record.step_file, Hdf5File::Mode::Read, d.comm);
   CHECK(file.exists("/fluid/position"));

@@ -93,10 +93,18 @@ add_test(NAME regression-np2-output-restart-rebalance
 set_tests_properties(regression-np2-output-restart-rebalance PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
 find_program(MPS_PVPYTHON pvpython)
 if(MPS_PVPYTHON)
+  # the sway case in the tank frame (output.frame tank): ParaView's points are the HDF5 positions as they are
   add_test(NAME regression-np2-output-paraview
            COMMAND ${MPS_OUTPUT_CHECK} paraview ${MPS_OUTPUT_ARGS} --pvpython ${MPS_PVPYTHON}
-                   --out ${RUN_DIR}/output_paraview)
+                   --out ${RUN_DIR}/output_paraview "--run-options=-output_frame tank")
   set_tests_properties(regression-np2-output-paraview PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
+  # a rolling case in the earth frame (the default): ParaView's particles and tank corners are the
+  # tank-frame positions moved by the last output's pose (the tank turned 2.5 deg at 0.2 s)
+  add_test(NAME regression-np2-output-paraview-roll
+           COMMAND ${MPS_OUTPUT_CHECK} paraview --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                   --case ${PROJECT_SOURCE_DIR}/cases/roll_delorme_coarse.yaml --pvpython ${MPS_PVPYTHON}
+                   --out ${RUN_DIR}/output_paraview_roll --time-end 0.2 --every 0.05)
+  set_tests_properties(regression-np2-output-paraview-roll PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
   # 2D: ParaView reads the particles in one x-z plane and the tank as a quadrilateral
   add_test(NAME regression-np2-plane-output-paraview
            COMMAND ${MPS_OUTPUT_CHECK} paraview --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
