@@ -32,6 +32,7 @@ Last line: "N passed, M failed".
 """
 import argparse
 import json
+import math
 import os
 import shutil
 import signal
@@ -105,7 +106,28 @@ def check_xdmf_file(folder):
 def check_xdmf(args):
     result = run(args, ["-output_dir", args.out, "-time_end", str(args.time_end), "-output_every", str(args.every)])
     checks = [("run exits 0", result.returncode == 0, result.stderr[-300:])]
-    return checks + check_xdmf_file(args.out) if result.returncode == 0 else checks
+    checks = checks + check_xdmf_file(args.out) if result.returncode == 0 else checks
+    return checks + check_output_after_restart(args)
+
+
+def check_output_after_restart(args):
+    """A run without field output to T/2, restarted to T with output every --every: an output at the
+    restart's first step, then one per interval (the sampling clock moves on to the next multiple of the interval
+    instead of firing every step until it has caught up with the time)."""
+    folder, half = args.out + "_restart_output", args.time_end / 2
+    first = run(args, ["-output_dir", folder, "-time_end", str(half), "-output_every", "0"])
+    if first.returncode != 0:
+        return [("a run without field output exits 0", False, first.stderr[-300:])]
+    second = run(args, ["-output_dir", folder, "-restart", folder, "-time_end", str(args.time_end),
+                        "-output_every", str(args.every)])
+    if second.returncode != 0:
+        return [("its restart with field output exits 0", False, second.stderr[-300:])]
+    outputs = len(fields_index(folder))
+    # the restart's first step (the checkpoint's run had no output clock), then each multiple in (T/2, T]
+    expected = 1 + math.floor(args.time_end / args.every + 1e-9) - math.floor(half / args.every + 1e-9)
+    print(f"xdmf: restart at {half} s with output every {args.every} s: {outputs} outputs")
+    return [("a restart that starts field output writes one per interval", abs(outputs - expected) <= 1,
+             f"{outputs} outputs, {expected} expected")]
 
 
 def check_paraview(args):
@@ -200,6 +222,7 @@ def check_restart(args):
     half_checkpoint = latest_checkpoint(split) if r2.returncode == 0 else None
     repartitions_at_half = read_summary(split)["repartitions"] if r2.returncode == 0 else None
     r3 = run(args, ["-output_dir", split, "-time_end", str(T), "-restart", split])
+    shutil.rmtree(moved, ignore_errors=True)  # a restart continues what its folder holds: start it empty
     r4 = run(args, ["-output_dir", moved, "-time_end", str(T), "-restart", half_checkpoint or split], ranks=1)
     ok = all(r.returncode == 0 for r in (r1, r2, r3, r4))
     checks.append(("all four runs exit 0", ok, ""))
@@ -346,6 +369,7 @@ def check_kill(args):
     checks.append(("mpirun exits non-zero", proc.returncode != 0, str(proc.returncode)))
     checkpoint = latest_checkpoint(killed_dir)
     restarted = os.path.join(args.out, "restarted")
+    shutil.rmtree(restarted, ignore_errors=True)  # a restart continues what its folder holds: start it empty
     r1 = run(args, ["-output_dir", restarted, "-time_end", str(T), "-restart", checkpoint])
     r2 = run(args, ["-output_dir", full_dir, "-time_end", str(T)])
     checks.append(("the restart from the last checkpoint and the uninterrupted run exit 0",

@@ -133,11 +133,16 @@ std::string clock(double seconds) {
   return buffer;
 }
 
-/// The sampling due at time t for an interval (0: every step).
+/// The sampling due at time t for an interval (0: every step). A `next` left more than an
+/// interval behind t (a restart that asks for another interval than the checkpoint's run had, or
+/// none before) moves on to the first multiple of the interval ahead: one sample, not one every
+/// step until it has caught up.
 bool isDue(double t, double every, double dt, double &next) {
   if (every <= 0) return true;
-  if (t + 0.5 * dt < next) return false;
+  const double now = t + 0.5 * dt;
+  if (now < next) return false;
   next += every;
+  if (next <= now) next = (std::floor(now / every) + 1.0) * every;
   return true;
 }
 
