@@ -24,6 +24,12 @@ add_test(NAME case-file-keys
                  --exe $<TARGET_FILE:mpslosh> --readme ${PROJECT_SOURCE_DIR}/docs/case-file.md)
 set_tests_properties(case-file-keys PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
 
+# `mpslosh CASE -help` lists every case key and mpslosh's solver options, then ends without a step or a file.
+add_test(NAME help-lists-options
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/check_help.py --exe $<TARGET_FILE:mpslosh>
+                 --case ${PROJECT_SOURCE_DIR}/cases/hydrostatic_coarse.yaml --out ${CMAKE_BINARY_DIR}/help_run)
+set_tests_properties(help-lists-options PROPERTIES LABELS unit ENVIRONMENT "${MPS_TEST_ENV}")
+
 # scripts/estimate.py keeps a copy of the defaults it needs (it plans runs without the executable):
 # each must equal the key table's (`mpslosh -print_case_keys json`).
 add_test(NAME estimate-defaults

@@ -26,6 +26,7 @@ const char *const kUsage = "usage: mpirun -np N mpslosh CASE.yaml [-key value ..
                            "  every case key can be overridden as -section_key value (e.g. -time_end 2);\n"
                            "  -ppe_ksp_* and -ppe_pc_* options reach the pressure solver; see docs/case-file.md\n"
                            "  -dry_run sets the case up without a step or a file and prints its layout as JSON\n"
+                           "  -help lists every case key and solver option, sets the case up, takes no step\n"
                            "       mpslosh -print_case_keys markdown|json   prints the table of case keys\n";
 
 void printOnce(int rank, const std::string &message) {

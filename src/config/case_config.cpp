@@ -245,7 +245,7 @@ void readGauges(const OptionReader &in, CaseConfig &c) {
 /// not marked as read here, so that PressureSolver::settings() can name those it never read.
 void readSolverOptions(const OptionReader &in, CaseConfig &c) {
   const std::string prefix = "ppe_";
-  for (const auto &[name, value] : in.allOptions())
+  for (const auto &[name, value] : in.unreadOptions())
     if (name.size() > prefix.size() && lower(name.substr(0, prefix.size())) == prefix)
       c.solver_options.push_back({name.substr(prefix.size()), value});
   // mpslosh's own ppe_ options (PressureSolver registers them for -help): a bad value is the
@@ -283,6 +283,7 @@ void readCommandLine(const OptionReader &in, CaseConfig &c) {
   c.restart = in.string("restart", "");
   c.force = in.has("force");
   c.dry_run = in.has("dry_run");
+  c.help = in.has("help");
 }
 
 /// An ordered map of the resolved values: section -> key -> value, or key -> {member: value}.
@@ -400,7 +401,7 @@ CaseConfig readCaseConfig(const std::string &case_file, PetscOptions options) {
 }
 
 void rejectUnknownCaseOptions(PetscOptions options) {
-  for (const std::string &name : OptionReader(options).allNames())
+  for (const std::string &name : OptionReader(options).unreadNames()) // all: nothing is read yet
     if (isInCaseSection(name) && !isKnownCaseKey(name))
       throw ConfigError("unknown option -" + name + " (see the case-file keys in docs/case-file.md)");
 }

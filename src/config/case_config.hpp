@@ -112,6 +112,7 @@ struct CaseConfig {
   std::string restart;                    ///< -restart FILE_OR_FOLDER (command line only); empty: start at t = 0
   bool force = false;                     ///< -force (command line only): a run from t = 0 may replace a finished one
   bool dry_run = false;                   ///< -dry_run (command line only): set the case up, print its layout, no step
+  bool help = false;                      ///< -help (PETSc's): list every option with its default, set up, no step
   double probe_every = 0.0;
   ProbeMode probe_mode = ProbeMode::Wall;
   double probe_footprint = 0.0; ///< l0; radius of the sensor's disc on the wall (probe_mode wall)

@@ -677,4 +677,24 @@ std::string caseKeysJson() {
   return out + "]\n";
 }
 
+PetscErrorCode listCaseKeysForHelp(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "mpslosh case keys: -section_key value overrides the case file (docs/case-file.md)",
+                    nullptr);
+  for (const CaseKey &key : caseKeys()) {
+    const std::string option = "-" + key.flatName() + (key.isPattern() ? "<name>" : "");
+    std::string fallback = defaultText(key);
+    fallback.erase(std::remove(fallback.begin(), fallback.end(), '`'), fallback.end());
+    std::string range = rangeText(key);
+    range.erase(std::remove(range.begin(), range.end(), '`'), range.end());
+    const std::string text = meaningText(key) + " [unit " + key.unit + "; default " + fallback + "; " + range + "]";
+    char value[PETSC_MAX_PATH_LEN] = "";
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsString(option.c_str(), text.c_str(), "docs/case-file.md", fallback.c_str(), value,
+                                 sizeof value, &set));
+  }
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
 } // namespace mps

@@ -5,6 +5,8 @@
 // command-line check (which keys exist), case_resolved.yaml (toYaml) and the key table of docs/case-file.md
 // (`mpslosh -print_case_keys markdown`, checked in ctest). Checks that involve two keys (fluid
 // inside the tank, dt <= end, ...) stay in case_config.cpp with the key's use.
+#include <petscsys.h>
+
 #include <functional>
 #include <limits>
 #include <optional>
@@ -112,5 +114,10 @@ std::string caseKeysMarkdown();
 /// (null when required or derived; default_text says what), range, choices, meaning. For scripts
 /// that need the defaults (scripts/estimate.py, checked in ctest).
 std::string caseKeysJson();
+
+/// Registers every case key with PETSc's options database (PetscOptionsBegin), so that -help
+/// lists each as -section_key with its value now, its default, unit, range and meaning. Queries
+/// the keys (marks them as used): call after the case is read.
+PetscErrorCode listCaseKeysForHelp(MPI_Comm comm);
 
 } // namespace mps

@@ -139,34 +139,28 @@ std::vector<std::string> OptionReader::words(const std::string &key) const {
   return out;
 }
 
-std::vector<std::pair<std::string, std::string>> OptionReader::allOptions() const {
-  char *all = nullptr;
-  throwOnPetscError(PetscOptionsGetAll(m_options, &all), "PetscOptionsGetAll");
+std::vector<std::pair<std::string, std::string>> OptionReader::unreadOptions() const {
+  // PETSc's own bookkeeping of the options nobody has looked up: names and values as stored,
+  // a value with blanks or a leading '-' included
+  PetscInt count = 0;
+  char **names = nullptr, **values = nullptr;
+  throwOnPetscError(PetscOptionsLeftGet(m_options, &count, &names, &values), "PetscOptionsLeftGet");
   std::vector<std::pair<std::string, std::string>> options;
-  std::stringstream stream(all ? all : "");
-  PetscFree(all);
-  for (std::string word; stream >> word;) {
-    char *end = nullptr;
-    std::strtod(word.c_str(), &end);
-    const bool number = end == word.c_str() + word.size(); // a negative value, not an option
-    if (word.size() > 1 && word[0] == '-' && !number)
-      options.push_back({word.substr(1), ""});
-    else if (!options.empty())
-      options.back().second += (options.back().second.empty() ? "" : " ") + word;
-  }
+  for (PetscInt i = 0; i < count; ++i) options.push_back({names[i], values[i] ? values[i] : ""});
+  throwOnPetscError(PetscOptionsLeftRestore(m_options, &count, &names, &values), "PetscOptionsLeftRestore");
   return options;
 }
 
-std::vector<std::string> OptionReader::allNames() const {
+std::vector<std::string> OptionReader::unreadNames() const {
   std::vector<std::string> names;
-  for (const auto &option : allOptions()) names.push_back(option.first);
+  for (const auto &option : unreadOptions()) names.push_back(option.first);
   return names;
 }
 
 std::vector<std::string> OptionReader::namesInSection(const std::string &prefix) const {
   std::vector<std::string> out;
   const std::string flat = flatName(prefix).substr(1) + "_";
-  for (const std::string &name : allNames()) {
+  for (const std::string &name : unreadNames()) {
     if (name.size() <= flat.size()) continue;
     bool match = true;
     for (std::size_t i = 0; i < flat.size() && match; ++i)

@@ -36,14 +36,15 @@ public:
   /// A list of words ("[a, b]" in YAML, "a,b" on the command line).
   std::vector<std::string> words(const std::string &key) const;
 
-  /// Names (as given, case kept) of all options in the database that start with `prefix_`.
+  /// Names (as given, case kept) of the options not read yet that start with `prefix_`.
   std::vector<std::string> namesInSection(const std::string &prefix) const;
-  /// Names of all options in the database, without the leading '-'.
-  std::vector<std::string> allNames() const;
-  /// Every option in the database as (name without '-', value; "" for a bare flag). Unlike the
-  /// typed reads, this does not mark an option as used, so PETSc's PetscOptionsLeftGet still
-  /// tells which ones the solver never read.
-  std::vector<std::pair<std::string, std::string>> allOptions() const;
+  /// Names of the options not read yet (PetscOptionsLeftGet), without the leading '-'.
+  std::vector<std::string> unreadNames() const;
+  /// Every option not read yet as (name without '-', value as stored; "" for a bare flag), from
+  /// PETSc's bookkeeping (PetscOptionsLeftGet), not from re-splitting its text. Unlike the typed
+  /// reads, this does not mark an option as read, so PETSc's PetscOptionsLeftGet still tells
+  /// which ones the solver never read.
+  std::vector<std::pair<std::string, std::string>> unreadOptions() const;
 
 private:
   PetscOptions m_options;

@@ -1,6 +1,8 @@
 #include "solver/simulation_run.hpp"
 
+#include "config/case_key.hpp"
 #include "core/error.hpp"
+#include "core/petsc_check.hpp"
 #include "probes/pressure_probes.hpp"
 #include "output/checkpoint_file.hpp"
 #include "output/field_writer.hpp"
@@ -688,9 +690,19 @@ void dryRun(const CaseConfig &config, const Communicator &comm) {
   std::fflush(stdout);
 }
 
+/// -help: every case key and, as the set-up reads them, the pressure solver's options, listed by
+/// PETSc with their values and defaults; the case is set up (so that the listing is complete and
+/// the case is checked), then the run ends without a step or a file.
+void listOptions(const CaseConfig &config, const Communicator &comm) {
+  throwOnPetscError(listCaseKeysForHelp(comm.raw()), "listing the case keys");
+  TimeStepper stepper(config, comm);
+  if (comm.isRoot()) std::printf("mpslosh: -help: the case was set up; no step taken, nothing written\n");
+}
+
 } // namespace
 
 void runSimulation(const CaseConfig &config, const Communicator &comm) {
+  if (config.help) return listOptions(config, comm);
   if (config.dry_run) return dryRun(config, comm);
   refuseIfTooLarge(config, comm);
   prepareOutputFolder(config, comm);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 using namespace mps;
@@ -341,4 +342,23 @@ TEST_CASE("the case-file key table merges rows that differ only in the key", "[c
   CHECK_THAT(table, Catch::Contains("| `motion.surge.omega`, `motion.sway.omega`, `motion.heave.omega`, "));
   CHECK_THAT(table, Catch::Contains("| `mps.gamma` | number | - | `0.01` | [0, 1] |"));
   CHECK_THAT(table, Catch::Contains("\\|F\\|0"));
+}
+
+TEST_CASE("ppe options keep values with blanks and a leading '-' as the case file gives them", "[config]") {
+  // the values come from PETSc's own record of the options (PetscOptionsLeftGet): a monitor file
+  // whose name holds blanks and " -c" is one value, not a value and an option -c.txt
+  const CaseConfig c = readFrom(kValid + "-probes_P 0,0.175,0.1 -ppe_ksp_rtol 1e-7", "cases/test_case.yaml");
+  Database d;
+  REQUIRE(PetscOptionsInsertString(d.db, (kValid + "-probes_P 0,0.175,0.1").c_str()) == 0);
+  REQUIRE(PetscOptionsSetValue(d.db, "-ppe_ksp_monitor", "ascii:/tmp/a b -c.txt") == 0);
+  REQUIRE(PetscOptionsSetValue(d.db, "-ppe_ksp_rtol", "-1e-7") == 0);
+  const CaseConfig spaced = readCaseConfig("cases/test_case.yaml", d.db);
+  std::map<std::string, std::string> options;
+  for (const SolverOption &o : spaced.solver_options) options[o.name] = o.value;
+  CHECK(options.size() == 2);
+  CHECK(options["ksp_monitor"] == "ascii:/tmp/a b -c.txt");
+  CHECK(options["ksp_rtol"] == "-1e-7");
+  CHECK(spaced.probes.size() == 1);
+  REQUIRE(c.solver_options.size() == 1);
+  CHECK(c.solver_options[0].value == "1e-7");
 }
