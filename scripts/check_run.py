@@ -382,6 +382,17 @@ def check_errors(args):
     resumed = run(args, failing + ["-time_dt", "0.0005", "-restart", last_good], timeout=300)
     checks.append(("... and it continues with a smaller time.dt", resumed.returncode == 0 and
                    read_summary(os.path.join(out, "failing"))["simulated_time"] >= 0.04 - 1e-9, resumed.stderr[-300:]))
+    # one layer of water: no particle off the free surface, so no n/n0 of the interior: summary.json
+    # stays JSON (read strictly: NaN is refused) with null for those figures
+    thin = os.path.join(out, "one_layer")
+    layer = run(args, [args.case, "-output_dir", thin, "-fluid_depth", "0.03", "-time_end", "0.004"], timeout=300)
+    try:
+        s = read_summary(thin) if layer.returncode == 0 else {}
+        detail = {k: s.get(k, "missing") for k in ("min_number_density_ratio", "mean_number_density_ratio_first_step")}
+        ok = layer.returncode == 0 and all(v is None for v in detail.values())
+    except ValueError as e:
+        ok, detail = False, str(e)
+    checks.append(("a run without interior fluid writes strict JSON, null where a figure has no value", ok, str(detail)))
     rerun = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300, force=False)
     checks.append(one_line("output folder that holds a finished run (no -force)", rerun,
                            f"output folder '{valid}' holds a finished run"))

@@ -1,6 +1,7 @@
 #include "solver/run_statistics.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mps {
 
@@ -12,7 +13,7 @@ void RunStatistics::add(const StepFigures &step, double courant) {
   ksp_iterations_max = std::max(ksp_iterations_max, step.ksp_iterations);
   max_velocity = std::max(max_velocity, step.max_velocity);
   max_courant = std::max(max_courant, courant);
-  min_density_ratio = std::min(min_density_ratio, step.min_density_ratio);
+  if (!std::isnan(step.min_density_ratio)) min_density_ratio = std::min(min_density_ratio, step.min_density_ratio);
   max_density_ratio = std::max(max_density_ratio, step.max_density_ratio);
   wall_clamps += static_cast<std::int64_t>(step.wall_clamps);
   collisions += static_cast<std::int64_t>(step.collisions);

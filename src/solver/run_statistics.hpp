@@ -12,9 +12,9 @@ namespace mps {
 struct StepFigures {
   double max_velocity = 0.0;      ///< m/s, fluid
   double max_displacement = 0.0;  ///< m, fluid, this step
-  double min_density_ratio = 0.0; ///< n*/n0 over fluid particles not on the free surface
+  double min_density_ratio = 0.0; ///< n*/n0 over fluid particles not on the free surface (NaN: none)
   double max_density_ratio = 0.0; ///< n*/n0 over fluid particles
-  double mean_density_ratio = 0.0; ///< n*/n0 averaged over fluid particles not on the free surface
+  double mean_density_ratio = 0.0; ///< n*/n0 averaged over fluid particles not on the free surface (NaN: none)
   double collisions = 0.0;        ///< pairs the collision model acted on this step
   double bad_particle = -1.0;     ///< global id of a particle with a non-finite value, -1 if none
   double wall_clamps = 0.0;       ///< fluid particles put back inside the tank this step

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace mps {
@@ -680,15 +681,16 @@ StepFigures TimeStepper::reduceFigures(double wall_clamps, double floating_rows)
     local[3] = std::max(local[3], ratio);
   }
   const std::vector<double> global = m_comm.max(local);
+  const std::vector<double> sums = m_comm.sum(summed);
+  const bool interior = sums[2] > 0; // fluid off the free surface on some rank
   StepFigures f;
   f.max_velocity = global[0];
   f.max_displacement = global[1];
-  f.min_density_ratio = -global[2];
+  f.min_density_ratio = interior ? -global[2] : std::numeric_limits<double>::quiet_NaN(); // NaN: none
   f.max_density_ratio = global[3];
   f.bad_particle = global[4];
-  const std::vector<double> sums = m_comm.sum(summed);
   f.wall_clamps = sums[0];
-  f.mean_density_ratio = sums[2] > 0 ? sums[1] / sums[2] : 0.0;
+  f.mean_density_ratio = interior ? sums[1] / sums[2] : std::numeric_limits<double>::quiet_NaN();
   f.floating_rows = sums[3];
   f.collisions = static_cast<double>(m_collisions);
   if (m_energy_budget) f.energy = reduceEnergy();
