@@ -42,6 +42,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from mpslosh_py import convergence as cv  # noqa: E402
 from mpslosh_py import plots  # noqa: E402
+from mpslosh_py.launch import mpi_env, mpirun_command  # noqa: E402
 from mpslosh_py.readers import read_summary  # noqa: E402
 
 PARAMETERS = {"spacings": ("l0", "particles_spacing", "l0 (m)"),
@@ -63,10 +64,9 @@ def finished(run):
 def run_once(args, run, option, value, replicate):
     """One run into the folder run (reused when it finished), then scripts/validate.py."""
     if not finished(run):
-        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        extra = ["--oversubscribe"] if args.np > (os.cpu_count() or 1) else []
-        cmd = ["mpirun", *extra, "-np", str(args.np), args.executable, args.case, "-output_dir", run, "-force",
-               f"-{option}", repr(value), *shlex.split(args.options)]
+        env = mpi_env()
+        cmd = mpirun_command(args.executable, args.np, [args.case, "-output_dir", run, "-force", f"-{option}", repr(value),
+                                                        *shlex.split(args.options)])
         if replicate > 0:
             cmd += ["-ppe_ksp_rtol", repr(args.rtol * (1 - 0.1 * replicate))]
         if args.spacing and option != "particles_spacing":

@@ -18,16 +18,17 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from mpslosh_py.launch import mpi_env, mpirun_command  # noqa: E402
 
 
 def stable(args, dt):
     out = os.path.join(args.out, f"l0_{args.spacing}_d_{args.depth}_{args.gradient}")
-    cmd = ["mpirun", "-np", "1", args.exe, os.path.join(ROOT, "cases", "hydrostatic_coarse.yaml"),
-           "-particles_spacing", str(args.spacing), "-fluid_depth", str(args.depth), "-tank_height", str(2 * args.depth),
-           "-time_dt", str(dt), "-time_courant", "0", "-time_end", str(args.steps * dt), "-mps_gradient", args.gradient,
-           "-output_every", "0", "-output_dir", out, "-force"] + args.extra
-    r = subprocess.run(cmd, capture_output=True, text=True, env=ENV)
+    cmd = mpirun_command(args.exe, 1, [
+        os.path.join(ROOT, "cases", "hydrostatic_coarse.yaml"), "-particles_spacing", str(args.spacing), "-fluid_depth",
+        str(args.depth), "-tank_height", str(2 * args.depth), "-time_dt", str(dt), "-time_courant", "0", "-time_end",
+        str(args.steps * dt), "-mps_gradient", args.gradient, "-output_every", "0", "-output_dir", out, "-force"] + args.extra)
+    r = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env())
     retries = r.stdout.count("taking the step again")
     try:
         umax = json.load(open(os.path.join(out, "summary.json")))["max_velocity"]

@@ -19,12 +19,12 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import estimate  # noqa: E402
+from mpslosh_py.launch import mpi_env, mpirun_command  # noqa: E402
 
 
 def dry_run(exe, case, overrides, ranks):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    cmd = ["mpirun", "--oversubscribe", "-np", str(ranks), exe, case, "-dry_run", *overrides]
-    result = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=1800)
+    cmd = mpirun_command(exe, ranks, [case, "-dry_run", *overrides], oversubscribe=True)
+    result = subprocess.run(cmd, capture_output=True, text=True, env=mpi_env(), timeout=1800)
     if result.returncode != 0:
         raise SystemExit(f"ghost_counts.py: {' '.join(cmd)} failed: {result.stderr.strip()[-300:]}")
     return json.loads(result.stdout)

@@ -47,6 +47,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from mpslosh_py import readers  # noqa: E402
+from mpslosh_py.launch import mpi_env, mpirun_command  # noqa: E402
 
 CASES = {
     "hydrostatic": {"file": "cases/hydrostatic_coarse.yaml", "end": 0.6, "spacing": 0.025},
@@ -88,9 +89,9 @@ def run_case(case, name, factor, options, ranks, out_dir, repeat, binary):
     spec = CASES[case]
     spacing = spec["spacing"] * factor
     run_dir = os.path.join(out_dir, f"{case}_{name}")
-    cmd = ["mpirun", "--oversubscribe", "-np", str(ranks), binary,
-           os.path.join(ROOT, spec["file"]), "-particles_spacing", repr(spacing), "-time_end", str(spec["end"]),
-           "-output_every", "0", "-output_dir", run_dir, "-force"] + options
+    cmd = mpirun_command(binary, ranks, [os.path.join(ROOT, spec["file"]), "-particles_spacing", repr(spacing),
+                                         "-time_end", str(spec["end"]), "-output_every", "0", "-output_dir", run_dir,
+                                         "-force"] + options, oversubscribe=True)
     walls, cpus = [], []
     for _ in range(repeat):
         start, cpu_start = time.monotonic(), children_cpu_s()
@@ -118,12 +119,6 @@ def children_cpu_s():
     """User + system CPU seconds of the finished child processes (mpirun collects its ranks')."""
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     return usage.ru_utime + usage.ru_stime
-
-
-def mpi_env():
-    env = dict(os.environ)
-    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return env
 
 
 def error_of(case, run_dir):

@@ -22,16 +22,18 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+from mpslosh_py.launch import mpi_env, mpirun_command  # noqa: E402
+
 REFERENCE_RTOL = "1e-12"
 
 
 def run(args, rtol, out):
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    command = ["mpirun", "-np", str(args.np), args.binary, args.case, "-restart", args.checkpoint,
-               "-time_end", str(args.steps_end), "-output_dir", out, "-force", "-output_every", "0",
-               "-log_view", ":" + out + ".logview", "-ppe_ksp_rtol", rtol] + args.extra.split()
+    command = mpirun_command(args.binary, args.np, [args.case, "-restart", args.checkpoint, "-time_end", str(args.steps_end),
+                                                    "-output_dir", out, "-force", "-output_every", "0", "-log_view",
+                                                    ":" + out + ".logview", "-ppe_ksp_rtol", rtol] + args.extra.split())
     with open(out + ".log", "w") as log:
-        if subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env) != 0:
+        if subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=mpi_env()) != 0:
             sys.exit(f"ppe_tolerance: the run at rtol {rtol} failed: see {out}.log")
     stage = None
     solves = applies = 0

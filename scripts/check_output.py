@@ -43,19 +43,19 @@ import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
+from mpslosh_py.launch import mpi_env, mpirun_command
 from mpslosh_py.readers import (checkpoint_particles, fields_index, output_fields, probe_matrix, read_resolved,
                                 read_summary)
 
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_mpi_yield_when_idle="1")
+ENV = mpi_env(shared=True)
 NUMBER_TYPES = {("Float", "8"): np.float64, ("Float", "4"): np.float32, ("Int", "8"): np.int64,
                 ("Int", "4"): np.int32, ("UChar", "1"): np.uint8}
 
 
 def command(args, ranks, extra):
     """A run from t = 0 may replace an earlier one in its folder (-force); a -restart needs none."""
-    return ([args.mpirun, "-np", str(ranks), args.exe, args.case] + args.run_options.split() + extra
-            + ([] if "-restart" in extra else ["-force"]))
+    return mpirun_command(args.exe, ranks, [args.case] + args.run_options.split() + extra
+                          + ([] if "-restart" in extra else ["-force"]), args.mpirun)
 
 
 def run(args, extra, ranks=None, timeout=900):

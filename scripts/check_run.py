@@ -54,20 +54,15 @@ import statistics
 import subprocess
 import sys
 
+from mpslosh_py.launch import mpirun_command, run_mpslosh
 from mpslosh_py.readers import probe_columns, read_summary
-
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_mpi_yield_when_idle="1")
 
 
 def run(args, extra, timeout, force=True):
     """A run from t = 0 replaces an earlier one in its folder (-force) unless force is False."""
-    cmd = [args.mpirun, "-np", str(args.ranks), args.exe] + extra + (["-force"] if force and "-restart" not in extra else [])
-    print("+ " + " ".join(cmd), flush=True)
-    try:
-        return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=ENV)
-    except subprocess.TimeoutExpired:
-        return subprocess.CompletedProcess(cmd, -9, "", f"hung: no exit within {timeout} s")
+    extra = extra + (["-force"] if force and "-restart" not in extra else [])
+    print("+ " + " ".join(mpirun_command(args.exe, args.ranks, extra, args.mpirun)), flush=True)
+    return run_mpslosh(args.exe, args.ranks, extra, args.mpirun, shared=True, timeout=timeout)
 
 
 def read_probe(path, name):
@@ -529,22 +524,6 @@ def check_reference(args):
     return checks
 
 
-def impact_figures(times, p, window, bin_s):
-    """Over [t0, t1]: the impulse (trapezoidal integral of p, Pa s), its centroid time (s), the
-    largest mean over bins of bin_s seconds (the experiment's 5 ms envelope) and its time, and the
-    largest sample and its time."""
-    w = [(t, v) for t, v in zip(times, p) if window[0] <= t <= window[1]]
-    impulse = sum(0.5 * (v0 + v1) * (t1 - t0) for (t0, v0), (t1, v1) in zip(w, w[1:]))
-    moment = sum(0.5 * (t0 * v0 + t1 * v1) * (t1 - t0) for (t0, v0), (t1, v1) in zip(w, w[1:]))
-    bins = {}
-    for t, v in w:
-        bins.setdefault(int(t // bin_s), []).append(v)
-    envelope, at = max((statistics.fmean(v), (k + 0.5) * bin_s) for k, v in bins.items())
-    peak, peak_at = max((v, t) for t, v in w)
-    return {"impulse": impulse, "centroid": moment / impulse if impulse else float("nan"),
-            "envelope": envelope, "envelope_at": at, "peak": peak, "peak_at": peak_at}
-
-
 def check_peak(args):
     """An impact in a time window against stored figures and bands (a .json: probe, window [t0, t1] s,
     impulse_pa_s and impulse_band_fraction, envelope_max_pa (the largest mean of envelope_bin_s bins)
@@ -558,8 +537,9 @@ def check_peak(args):
     checks = [("run exits 0", result.returncode == 0, result.stderr[-500:])]
     if result.returncode != 0:
         return checks
+    from mpslosh_py.metrics import impact_figures  # numpy: the peak check's only
     times, p = read_probe(os.path.join(args.out, "probes.csv"), meta["probe"])
-    f = impact_figures(times, p, meta["window"], meta["envelope_bin_s"])
+    f = impact_figures(times, p, *meta["window"], meta["envelope_bin_s"])
     print(f"impact: {meta['probe']} in [{meta['window'][0]}, {meta['window'][1]}] s: impulse {f['impulse']:.1f} Pa s "
           f"(stored {meta['impulse_pa_s']:.1f}), centroid {f['centroid']:.4f} s (stored {meta['centroid_time_s']:.4f}), "
           f"{1000 * meta['envelope_bin_s']:g} ms envelope {f['envelope']:.0f} Pa at {f['envelope_at']:.3f} s "

@@ -41,7 +41,7 @@ import math
 import os
 import sys
 
-import yaml
+from mpslosh_py import readers
 from mpslosh_py.readers import read_summary
 
 # ------------------------------------------------------------------ the lattice, as in src/motion
@@ -112,8 +112,7 @@ def parse_value(text):
 
 
 def read_case(path, overrides):
-    with open(path) as f:
-        options = flatten(yaml.safe_load(f) or {})
+    options = flatten(readers.read_yaml(path))
     i = 0
     while i < len(overrides):  # -key value, or a flag without value (-log_view)
         key = overrides[i]

@@ -9,7 +9,7 @@ Make the runs first, each to the window's end (4.3 s), for instance 1 and 2 rank
   scripts/make_impact_reference.py DIR1 DIR2 ... [--update --commit REV]
 
 It prints each run's impulse, 5 ms envelope maximum, centroid and largest sample in the stored
-window (scripts/check_run.py's impact_figures, the test's own), their medians and spread; with
+window (mpslosh_py.metrics.impact_figures, the test's own), their medians and spread; with
 --update it writes the medians, the spread and the commit into the .json. The bands and the
 "command" and "why" texts are edited by hand.
 """
@@ -21,6 +21,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import check_run  # noqa: E402
+from mpslosh_py.metrics import impact_figures  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REFERENCE = os.path.join(ROOT, "tests", "data", "roll_spheric10_coarse_impact.json")
@@ -37,7 +38,7 @@ def main():
     figures = []
     for run in args.runs:
         times, p = check_run.read_probe(os.path.join(run, "probes.csv"), meta["probe"])
-        f = check_run.impact_figures(times, p, meta["window"], meta["envelope_bin_s"])
+        f = impact_figures(times, p, *meta["window"], meta["envelope_bin_s"])
         figures.append(f)
         print(f"{run}: impulse {f['impulse']:.1f} Pa s, envelope {f['envelope']:.0f} Pa, "
               f"centroid {f['centroid']:.4f} s, largest sample {f['peak']:.0f} Pa")

@@ -22,18 +22,15 @@ import argparse
 import json
 import os
 
-from mpslosh_py import convergence
+from mpslosh_py import convergence, readers
 
 
 def spacing_of(run):
-    """particles.spacing from case_resolved.yaml (one key a line: `  spacing: 0.004`)."""
-    section = None
-    for line in open(os.path.join(run, "case_resolved.yaml")):
-        if line and not line[0].isspace() and line.rstrip().endswith(":"):
-            section = line.strip()[:-1]
-        elif section == "particles" and line.strip().startswith("spacing:"):
-            return float(line.split(":", 1)[1].split("#")[0])
-    raise SystemExit(f"{run}: no particles.spacing in case_resolved.yaml")
+    """particles.spacing from the run's case_resolved.yaml."""
+    spacing = readers.read_resolved(os.path.join(run, "case_resolved.yaml")).get("particles", {}).get("spacing")
+    if spacing is None:
+        raise SystemExit(f"{run}: no particles.spacing in case_resolved.yaml")
+    return float(spacing)
 
 
 def percent(values):

@@ -26,10 +26,9 @@ import os
 import sys
 
 import numpy as np
-import yaml
 from mpslosh_py import plots
 from mpslosh_py.metrics import period_peaks
-from mpslosh_py.readers import excitation_omega, probe_table, read_resolved, read_summary
+from mpslosh_py.readers import excitation_omega, probe_table, read_resolved, read_summary, read_yaml
 from mpslosh_py.theory import natural_frequency
 
 
@@ -48,8 +47,7 @@ def omega_1_of(config, g=None):
 
 
 def make(args):
-    with open(args.case) as f:
-        case = yaml.safe_load(f)
+    case = read_yaml(args.case)
     if args.omega_ratios:
         a, b, n = args.omega_ratios.split(":")
         n = int(n)

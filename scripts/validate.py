@@ -43,9 +43,9 @@ import os
 
 import numpy as np
 from mpslosh_py import plots
-from mpslosh_py.metrics import (DRY_WINDOW_S, best_lag, crests_against, envelope_rms_difference, fit_harmonics, gridded_running_mean,
-                                offset_before, peak_summary, period_peaks, rms_at_points, rms_difference, running_mean,
-                                trapezoid, upward_crossing_period)
+from mpslosh_py.metrics import (DRY_WINDOW_S, best_lag, crests_against, envelope_rms_difference, fit_harmonics,
+                                gridded_running_mean, impact_figures, offset_before, peak_summary, period_peaks,
+                                rms_at_points, rms_difference, running_mean, trapezoid, upward_crossing_period)
 from mpslosh_py.readers import (SPHERIC_IMPACTS, VALIDATION_DIR, bouscasse_reference, excitation_omega, read_run,
                                 spheric_reference)
 from mpslosh_py.theory import linear_surge, linear_surge_steady_amplitude, natural_frequency
@@ -76,12 +76,10 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     round-off at the coarse spacing: tests/data/roll_spheric10_coarse_impact.json): the impulse over
     [t_imp - before, t_imp + after] and the largest 5 ms mean, of the run and of the measurement
     (the mean of its 5 ms upper and lower envelopes; `ref` as readers.spheric_reference gives it)."""
-    m = (t >= t_imp - before) & (t <= t_imp + after)
-    bins = np.floor(t[m] / 0.005)
-    means = [p[m][bins == b].mean() for b in np.unique(bins)]
+    run = impact_figures(t, p, t_imp - before, t_imp + after, 0.005)
     tr, mid = ref["midline"][:, 0], ref["midline"][:, 1]
     mr = (tr >= t_imp - before) & (tr <= t_imp + after)
-    impulse, impulse_ref = trapezoid(p[m], t[m]), trapezoid(mid[mr], tr[mr])
+    impulse, impulse_ref = run["impulse"], trapezoid(mid[mr], tr[mr])
     # The sensor's zero drifts: dry before each impact (DRY_WINDOW_S; the run reads 0 there) it reads +26, -61,
     # -104 and -167 Pa before impacts 1-4. Taken as an offset over the impulse window, it is 10-30 %
     # of impacts 2-4's measured impulses; the corrected error is given beside the raw one.
@@ -90,7 +88,7 @@ def impact_load(t, p, ref, t_imp, before=0.1, after=0.2):
     impulse_ref_corrected = impulse_ref - offset * (before + after)
     return {"impulse_window_s": [t_imp - before, t_imp + after], "impulse_Pa_s": impulse,
             "reference_impulse_Pa_s": impulse_ref, "impulse_error_rel": impulse / impulse_ref - 1,
-            "max_5ms_mean_Pa": float(max(means)), "reference_max_5ms_midline_Pa": float(mid[mr].max()),
+            "max_5ms_mean_Pa": run["envelope"], "reference_max_5ms_midline_Pa": float(mid[mr].max()),
             "reference_dry_offset_Pa": offset, "dry_window_s": [t_imp - DRY_WINDOW_S[0], t_imp - DRY_WINDOW_S[1]],
             "run_largest_in_dry_window_Pa": float(np.abs(p[md]).max()) if md.any() else None,
             "reference_impulse_offset_corrected_Pa_s": impulse_ref_corrected,

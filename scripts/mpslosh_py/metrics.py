@@ -184,6 +184,25 @@ def upward_crossing_period(t, y, hysteresis=0.0):
     return (float(np.mean(np.diff(times))) if len(times) > 1 else None), times
 
 
+# ---------------------------------------------------------------- impacts
+
+def impact_figures(t, p, t0, t1, bin_s=BIN):
+    """An impact over [t0, t1]: the impulse (the trapezoidal integral of p, Pa s), its centroid
+    time (s), the largest mean over bins of bin_s seconds at multiples of bin_s (as the
+    experiment's 5 ms envelopes are binned) and its bin's centre, and the largest sample and its time."""
+    t, p = np.asarray(t, dtype=float), np.asarray(p, dtype=float)
+    inside = (t >= t0) & (t <= t1)
+    tw, pw = t[inside], p[inside]
+    impulse = trapezoid(pw, tw)
+    bin_of = np.floor(tw / bin_s)
+    keys = np.unique(bin_of)
+    means = np.array([pw[bin_of == k].mean() for k in keys])
+    best, top = int(np.argmax(means)), int(np.argmax(pw))
+    return {"impulse": impulse, "centroid": trapezoid(tw * pw, tw) / impulse if impulse else math.nan,
+            "envelope": float(means[best]), "envelope_at": float((keys[best] + 0.5) * bin_s),
+            "peak": float(pw[top]), "peak_at": float(tw[top])}
+
+
 # ---------------------------------------------------------------- against a reference
 
 def bins(t, t0, t1, width):

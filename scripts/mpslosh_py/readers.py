@@ -45,10 +45,15 @@ def probe_matrix(run_or_file):
     return np.column_stack(columns) if columns[0] else np.empty((0, len(columns)))
 
 
+def _not_json(constant):
+    raise ValueError(f"summary.json holds {constant}, which is not JSON (mpslosh writes a figure that is not finite as null)")
+
+
 def read_summary(run):
-    """summary.json of a run folder as a dict."""
+    """summary.json of a run folder as a dict; strict JSON (NaN or Infinity is an error, as in
+    every JSON reader but Python's)."""
     with open(os.path.join(run, "summary.json")) as f:
-        return json.load(f)
+        return json.load(f, parse_constant=_not_json)
 
 
 def step_cost(run):
@@ -65,60 +70,39 @@ def step_cost(run):
             "fluid_particles": s["fluid_particles"]}
 
 
-# ---------------------------------------------------------------- case_resolved.yaml
+# ---------------------------------------------------------------- case files and case_resolved.yaml
 
-def parse_scalar(text):
-    text = text.strip()
-    try:
-        return float(text)
-    except ValueError:
-        return {"true": True, "false": False}.get(text, text)
+_YAML_LOADER = None
 
 
-def split_top(text):
-    """Splits 'a: 1, b: [1, 2], c: x' at the commas outside brackets."""
-    parts, depth, start = [], 0, 0
-    for i, ch in enumerate(text):
-        depth += ch in "[{"
-        depth -= ch in "]}"
-        if ch == "," and depth == 0:
-            parts.append(text[start:i])
-            start = i + 1
-    parts.append(text[start:])
-    return [p.strip() for p in parts if p.strip()]
+def _yaml_loader():
+    """PyYAML's safe loader, taught YAML 1.2's floats: mpslosh writes 1e-06 where YAML 1.1 (PyYAML's
+    default) wants a dot in a float and would read a string."""
+    global _YAML_LOADER
+    if _YAML_LOADER is None:
+        import re
+        import yaml
+
+        class Loader(yaml.SafeLoader):
+            pass
+
+        Loader.add_implicit_resolver("tag:yaml.org,2002:float", re.compile(
+            r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"), list("-+0123456789."))
+        _YAML_LOADER = Loader
+    return _YAML_LOADER
 
 
-def parse_value(text):
-    text = text.strip()
-    if text.startswith("{"):
-        out = {}
-        for item in split_top(text[1:-1]):
-            key, _, value = item.partition(":")
-            out[key.strip()] = parse_value(value)
-        return out
-    if text.startswith("["):
-        return [parse_value(v) for v in split_top(text[1:-1])]
-    return parse_scalar(text)
+def read_yaml(path):
+    """A case file or case_resolved.yaml as nested dicts (PyYAML, imported here: the rest of this
+    module needs the standard library only)."""
+    import yaml
+    with open(path) as f:
+        return yaml.load(f, Loader=_yaml_loader()) or {}
 
 
 def read_resolved(path):
-    """Reads case_resolved.yaml as mpslosh writes it (block maps two deep, flow maps and lists)."""
-    root, section = {}, None
-    with open(path) as f:
-        for line in f:
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            indented = line.startswith(" ")
-            key, _, value = line.strip().partition(":")
-            target = root[section] if indented and section is not None else root
-            if not indented and not value.strip():
-                root[key] = {}
-                section = key
-            else:
-                target[key] = parse_value(value)
-                if not indented:
-                    section = None
-    return root
+    """case_resolved.yaml (every setting of a run, defaults included) as nested dicts."""
+    return read_yaml(path)
 
 
 def excitation_omega(config):

@@ -22,7 +22,7 @@ np = pytest.importorskip("numpy")
 
 SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
 sys.path.insert(0, SCRIPTS)
-from mpslosh_py import cli, metrics, plots, readers, theory  # noqa: E402
+from mpslosh_py import cli, launch, metrics, plots, readers, theory  # noqa: E402
 
 
 def write(folder, name, text):
@@ -100,6 +100,50 @@ def test_read_resolved_and_excitation_omega(tmp_path):
     assert c["restart"] is False and c["output"]["dir"] == "out/x", c
     assert readers.excitation_omega(c) == 3.772  # surge has no amplitude: the first DOF with one
     assert readers.excitation_omega({"motion": {"file": "m.csv"}}) is None
+
+
+def test_read_resolved_reads_exponents_as_numbers_and_drops_comments(tmp_path):
+    # mpslosh writes 1e-06 (no dot), which YAML 1.1 alone reads as a string; a comment after a
+    # value is no part of it (study_table.py reads particles.spacing through this)
+    pytest.importorskip("yaml")
+    path = write(tmp_path, "resolved_e.yaml", "# resolved\nparticles:\n  spacing: 0.004  # l0\nfluid:\n  viscosity: 8.96e-07\n"
+                 "ppe:\n  ksp_rtol: 1e-06\n  pc_hypre_boomeramg_coarsen_type: PMIS\noutput:\n  frame: earth\n"
+                 "# ppe options the solver had not read when it was set up (misspelled?): ksp_x\n")
+    c = readers.read_resolved(path)
+    assert c["particles"]["spacing"] == 0.004 and c["fluid"]["viscosity"] == 8.96e-07, c
+    assert c["ppe"]["ksp_rtol"] == 1e-06 and isinstance(c["ppe"]["ksp_rtol"], float), c
+    assert c["ppe"]["pc_hypre_boomeramg_coarsen_type"] == "PMIS" and c["output"]["frame"] == "earth", c
+
+
+def test_read_summary_refuses_what_json_has_no_name_for(tmp_path):
+    # mpslosh writes a figure that is not finite as null; Python's json alone would take NaN
+    run = os.path.dirname(write(tmp_path, "run_nan/summary.json", '{"max_velocity": NaN}'))
+    with pytest.raises(ValueError, match="not JSON"):
+        readers.read_summary(run)
+    write(tmp_path, "run_nan/summary.json", '{"max_velocity": null}')
+    assert readers.read_summary(run)["max_velocity"] is None
+
+
+def test_mpirun_command_and_environment():
+    cores = os.cpu_count() or 1
+    assert launch.mpirun_command("mpslosh", 1, ["c.yaml", "-force"]) == ["mpirun", "-np", "1", "mpslosh", "c.yaml", "-force"]
+    assert launch.mpirun_command("mpslosh", cores + 1)[1] == "--oversubscribe"  # more ranks than cores
+    assert "--oversubscribe" not in launch.mpirun_command("mpslosh", cores + 1, oversubscribe=False)
+    assert launch.mpirun_command("x", 2, mpirun="/usr/bin/mpiexec")[0] == "/usr/bin/mpiexec"
+    quiet, shared = launch.mpi_env(), launch.mpi_env(shared=True)
+    assert quiet["OMPI_ALLOW_RUN_AS_ROOT"] == "1" and quiet["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] == "1"
+    assert "OMPI_MCA_mpi_yield_when_idle" not in quiet or os.environ.get("OMPI_MCA_mpi_yield_when_idle")
+    assert shared["OMPI_MCA_mpi_yield_when_idle"] == "1" and shared["OMPI_MCA_rmaps_base_oversubscribe"] == "1"
+
+
+def test_run_mpslosh_reports_a_hung_run(tmp_path):
+    fake = write(tmp_path, "fake_mpirun", "#!/bin/sh\necho \"$@\"\nsleep 5\n")
+    os.chmod(fake, 0o755)
+    result = launch.run_mpslosh("mpslosh", 1, ["c.yaml"], mpirun=fake, timeout=0.5)
+    assert result.returncode == -9 and "hung" in result.stderr, result
+    write(tmp_path, "fake_mpirun", "#!/bin/sh\necho \"$@\"\n")
+    done = launch.run_mpslosh("mpslosh", 1, ["c.yaml"], mpirun=fake, timeout=10)
+    assert done.returncode == 0 and done.stdout.split() == ["-np", "1", "mpslosh", "c.yaml"], done
 
 
 def test_read_run(tmp_path):
@@ -293,6 +337,20 @@ def test_local_extrema_count_a_flat_crest_once():
     times, _ = metrics.local_extrema(t, y, 200, np.min)
     assert len(times) == 5, times  # the last trough's plateau starts before the end margin
     assert np.allclose(np.diff(times), 0.8, atol=0.01), times
+
+
+def test_impact_figures_of_a_triangular_pulse():
+    # 1000 Pa at 2.0005 s falling to 0 at +-10 ms, sampled every 1 ms off the 5 ms bin edges:
+    # impulse 10 Pa s at its apex; the bin [2.000, 2.005) holds 1000, 900, ..., 600 (mean 800),
+    # the one before it 550, ..., 950 (750)
+    t = 1.9005 + 0.001 * np.arange(200)
+    p = np.maximum(0.0, 1000.0 * (1 - np.abs(t - 2.0005) / 0.01))
+    f = metrics.impact_figures(t, p, 1.95, 2.05)
+    assert math.isclose(f["impulse"], 10.0, rel_tol=1e-9) and math.isclose(f["centroid"], 2.0005, rel_tol=1e-9), f
+    assert math.isclose(f["envelope"], 800.0) and math.isclose(f["envelope_at"], 2.0025), f
+    assert f["peak"] == 1000.0 and math.isclose(f["peak_at"], 2.0005), f
+    late = metrics.impact_figures(t, p, 2.001, 2.05)  # the window cuts the rise off
+    assert math.isclose(late["peak"], 900.0) and late["impulse"] < 5.0, late
 
 
 def test_upward_crossings():

@@ -115,13 +115,14 @@ else()
   message(STATUS "pvpython not found: the ParaView reader test is left out (scripts/install-deps.sh installs it)")
 endif()
 
-# A validation case as a regression: the coarse SPHERIC Test 10 run's second Sensor-1 impact: its
+# A validation case as a regression (measured with mpslosh_py.metrics.impact_figures, as scripts/validate.py
+# measures: numpy, hence Debian's /usr/bin/python3): the coarse SPHERIC Test 10 run's second Sensor-1 impact: its
 # impulse, 5 ms envelope maximum and centroid time within the stored bands (the .json gives the
 # spread of five runs that differ by round-off; the single largest sample moved from 2186 to 3863 Pa
 # among them, so it is printed, not checked). Regenerate with scripts/make_impact_reference.py.
 add_test(NAME regression-np2-spheric10-impact
          COMMAND ${CMAKE_COMMAND} -E env ${MPS_TEST_ENV}
-                 ${MPS_CHECK} peak --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
+                 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_run.py peak --ranks 2 --mpirun ${MPIEXEC_EXECUTABLE} --exe $<TARGET_FILE:mpslosh>
                  --case ${PROJECT_SOURCE_DIR}/cases/roll_spheric10_coarse.yaml --out ${RUN_DIR}/spheric10_peak
                  --reference ${PROJECT_SOURCE_DIR}/tests/data/roll_spheric10_coarse_impact.json)
 set_tests_properties(regression-np2-spheric10-impact PROPERTIES LABELS regression PROCESSORS 2 TIMEOUT 900)
