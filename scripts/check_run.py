@@ -388,6 +388,15 @@ def check_errors(args):
     except ValueError as e:
         ok, detail = False, str(e)
     checks.append(("a run without interior fluid writes strict JSON, null where a figure has no value", ok, str(detail)))
+    # a case file whose name holds a quote: summary.json names it, escaped as JSON needs
+    quoted = write(os.path.join(out, 'quote"d.yaml'), case_text)
+    named = os.path.join(out, "quoted_name")
+    r = run(args, [quoted, "-output_dir", named, "-time_end", "0.002"], timeout=300)
+    try:
+        name = read_summary(named).get("case") if r.returncode == 0 else f"exit {r.returncode}: {r.stderr[-200:]}"
+    except ValueError as e:
+        name = str(e)
+    checks.append(("a case name with a quote is written as valid JSON", name == 'quote"d', repr(name)))
     rerun = run(args, [args.case, "-output_dir", valid, "-time_end", "0.004"], timeout=300, force=False)
     checks.append(one_line("output folder that holds a finished run (no -force)", rerun,
                            f"output folder '{valid}' holds a finished run"))

@@ -105,16 +105,8 @@ mpslosh_launch() {
 }
 
 # mpslosh_summary_value DIR KEY: a number or boolean of DIR/summary.json as JSON writes it (empty
-# if none, or if the file is no JSON); read with Python's json module
+# if none, or if the file is not strict JSON): scripts/summary_value.py, mpslosh-post summary
 mpslosh_summary_value() {
   [ -f "$1/summary.json" ] || return 0
-  python3 - "$1/summary.json" "$2" <<'PY' 2>/dev/null || true
-import json, sys
-try:
-    value = json.load(open(sys.argv[1])).get(sys.argv[2])
-except ValueError:
-    value = None
-if value is not None and not isinstance(value, (dict, list)):
-    print(json.dumps(value))
-PY
+  "$MPSLOSH_PYTHON" "$MPSLOSH_HOME/scripts/summary_value.py" "$1" "$2" 2>/dev/null || true
 }

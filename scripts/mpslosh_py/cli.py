@@ -37,6 +37,7 @@ COMMANDS = {
     "lattice-stability": "lattice_stability.py",
     "check-output": "check_output.py",
     "snapshot": "paraview_snapshot.py",
+    "summary": "summary_value.py",
     "make-impact-reference": "make_impact_reference.py",
     "make-spheric10-motion": "make_spheric10_motion.py",
     "make-surge-pulse-motion": "make_surge_pulse_motion.py",

@@ -9,7 +9,9 @@ import json
 import os
 
 # The reference data of ../shared/validation (each folder's README says what and how).
-VALIDATION_DIR = os.environ.get("MPSLOSH_VALIDATION_DIR", "/work/shared/validation")
+# (default: shared/validation beside the checkout, as the project lays it out)
+VALIDATION_DIR = os.environ.get("MPSLOSH_VALIDATION_DIR", os.path.normpath(
+    os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "validation")))
 # SPHERIC Test 10's Sensor-1 impacts in the measured run: (time s, peak Pa)
 SPHERIC_IMPACTS = ((2.375, 3683.0), (4.067, 3890.0), (5.672, 2663.0), (7.303, 7148.0))
 

@@ -124,6 +124,17 @@ def test_read_summary_refuses_what_json_has_no_name_for(tmp_path):
     assert readers.read_summary(run)["max_velocity"] is None
 
 
+def test_summary_value_prints_one_figure(tmp_path, capsys):
+    import summary_value  # scripts/summary_value.py, which slurm/site.sh runs
+    run = os.path.dirname(write(tmp_path, "run_s/summary.json", '{"steps": 12, "completed": false, "stages": {"a": 1}}'))
+    for key, printed in (("steps", "12\n"), ("completed", "false\n"), ("stages", ""), ("absent", "")):
+        summary_value.main([run, key])
+        assert capsys.readouterr().out == printed, key
+    write(tmp_path, "run_s/summary.json", '{"steps": NaN}')  # not JSON: nothing, exit 0
+    summary_value.main([run, "steps"])
+    assert capsys.readouterr().out == ""
+
+
 def test_mpirun_command_and_environment():
     cores = os.cpu_count() or 1
     assert launch.mpirun_command("mpslosh", 1, ["c.yaml", "-force"]) == ["mpirun", "-np", "1", "mpslosh", "c.yaml", "-force"]
