@@ -70,7 +70,13 @@ DEFAULTS = {
     "tank_dimensions": 3, "fluid_density": 1000.0, "particles_skin": 0.5, "time_courant": 0.2,
     "mps_re_gradient": 2.1, "mps_re_laplacian": 2.1,
     "output_every": 0.0, "output_checkpoint_every": 0.0, "output_checkpoint_keep": 2, "output_probe_every": 0.0,
+    "output_frame": "earth",
 }
+
+# output.frame earth adds to every field output the positions and velocities moved by the pose,
+# 2 x 3 doubles a fluid particle, and the wall layer's positions, 3 doubles a wall particle
+# (src/output/field_writer.cpp): bytes as written, not a fit
+EARTH_FRAME_BYTES_PER_FLUID, EARTH_FRAME_BYTES_PER_WALL = 48, 24
 
 # ------------------------------------------------------------------ measured figures
 
@@ -225,7 +231,9 @@ def estimate(o, ranks, m=MEASURED):
     rss_mb = m["base_mb"] + (m["bytes_per_fluid"] * c["fluid"] / ranks * share
                              + m["bytes_per_other"] * ((c["wall"] + c["dummy"]) / ranks * share + ghosts)) / 1e6
     outputs = int(float(o["time_end"]) / float(o["output_every"])) + 1 if float(o["output_every"]) > 0 else 0
-    field_gb = outputs * m["field_bytes_per_fluid"] * c["fluid"] / 1e9
+    earth = str(o["output_frame"]) == "earth"
+    field_gb = outputs * (m["field_bytes_per_fluid"] * c["fluid"] + (EARTH_FRAME_BYTES_PER_FLUID * c["fluid"] +
+                                                                   EARTH_FRAME_BYTES_PER_WALL * c["wall"] if earth else 0)) / 1e9
     checkpoint_gb = m["checkpoint_bytes_per_particle"] * total / 1e9
     columns = 1 + sum(1 for k in o if k.startswith("probes_") or k.startswith("gauges_"))
     samples = steps if float(o["output_probe_every"]) <= 0 else int(float(o["time_end"]) / float(o["output_probe_every"]))
@@ -312,10 +320,15 @@ def read_run(run):
     us = s["wall_time_s"] * 1e6 / max(1, s["steps"]) / work * s["ranks"]  # rank-us per work unit and step
     fields = glob.glob(os.path.join(run, "fields", "step_*.h5"))
     cps = glob.glob(os.path.join(run, "checkpoints", "*.h5"))
+    # an earth-frame run's step files hold the moved positions too: the tank frame's size is the fit's
+    xmf = os.path.join(run, "fields.xmf")
+    earth = os.path.exists(xmf) and "position_earth" in open(xmf).read()
+    moved = (EARTH_FRAME_BYTES_PER_FLUID * s["fluid_particles"] + EARTH_FRAME_BYTES_PER_WALL *
+             s["wall_pressure_particles"]) if earth else 0
     return {"run": run, "ranks": s["ranks"], "work": work, "total": total, "fluid": s["fluid_particles"],
             "other": s["wall_particles"], "us": us, "rss": s["peak_rss_mb_max_rank"],
             "ghosts": s.get("ghost_particles_mean", 0.0), "steps": s["steps"], "wall_s": s["wall_time_s"],
-            "field_bytes": [os.path.getsize(p) for p in fields], "checkpoint_bytes": [os.path.getsize(p) for p in cps]}
+            "field_bytes": [os.path.getsize(p) - moved for p in fields], "checkpoint_bytes": [os.path.getsize(p) for p in cps]}
 
 
 def least_squares(rows, ys):
