@@ -20,5 +20,6 @@ probes:
 output: {dir: out/roll_spheric10_2d, probe_every: 1.0e-3, every: 0, progress_every: 2000}
 # PPE solved to 1e-6 with PMIS coarsening: 0.82-0.87 of the Pressure stage's time at 1e-8 with HMIS,
 # the pressure within 0.003 Pa of a 1e-12 solve after 180 steps (docs/performance.md, "The pressure
-# solver's tolerance and coarsening in 2D")
+# solver's tolerance and coarsening in 2D"). Its impacts against 1e-8's, five runs that differ in
+# round-off: docs/validation.md, "SPHERIC Test 10 in 2D at five spacings" (the trade stated there)
 ppe: {ksp_rtol: 1.0e-6, pc_hypre_boomeramg_coarsen_type: PMIS}
