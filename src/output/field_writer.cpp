@@ -78,9 +78,11 @@ FieldOutputRecord FieldWriter::write(const ParticleSet &particles, const TankPos
                              static_cast<std::uint64_t>(m_wall_count) * (3 * 8 + 8 + 1);
   file.reserve(rows + rows / 64 + 65536);
   double local_bytes = 0.0; // this rank's rows; summed over the ranks below
-  writeFluid(file, particles, local_bytes);
-  writeWallState(file, particles, local_bytes);
-  if (m_frame == OutputFrame::Earth) writeEarthFrame(file, particles, pose, local_bytes);
+  const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
+  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+  writeFluid(file, particles, fluid, local_bytes);
+  writeWallState(file, particles, wall, local_bytes);
+  if (m_frame == OutputFrame::Earth) writeEarthFrame(file, particles, fluid, wall, pose, local_bytes);
   record.bytes = m_comm.sum(local_bytes);
   file.createGroup("/tank");
   const Mat3 &r = pose.rotation;
@@ -114,8 +116,8 @@ double writeVectors(Hdf5File &file, const std::string &name, const std::vector<s
 
 } // namespace
 
-void FieldWriter::writeFluid(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
-  const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
+void FieldWriter::writeFluid(Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &fluid,
+                             double &bytes) const {
   const int rank = m_comm.rank();
   file.createGroup("/fluid");
   bytes += writeVectors(file, "/fluid/position", fluid, [&](std::size_t i) { return particles.position()[i]; });
@@ -135,8 +137,8 @@ void FieldWriter::writeFluid(Hdf5File &file, const ParticleSet &particles, doubl
     bytes += writeColumn<std::int64_t>(file, "/fluid/id", fluid, [&](std::size_t i) { return particles.globalId()[i]; });
 }
 
-void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, double &bytes) const {
-  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &wall,
+                                 double &bytes) const {
   file.createGroup("/wall");
   if (m_fields.pressure)
     bytes += writeColumn<double>(file, "/wall/pressure", wall, [&](std::size_t i) { return particles.pressure()[i]; });
@@ -145,10 +147,8 @@ void FieldWriter::writeWallState(Hdf5File &file, const ParticleSet &particles, d
                                        [&](std::size_t i) { return std::uint8_t(particles.surface()[i] ? 3 : 2); });
 }
 
-void FieldWriter::writeEarthFrame(Hdf5File &file, const ParticleSet &particles, const TankPose &pose,
-                                  double &bytes) const {
-  const std::vector<std::size_t> fluid = ownedOfKind(particles, ParticleKind::Fluid);
-  const std::vector<std::size_t> wall = ownedOfKind(particles, ParticleKind::Wall);
+void FieldWriter::writeEarthFrame(Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &fluid,
+                                  const std::vector<std::size_t> &wall, const TankPose &pose, double &bytes) const {
   const auto &x = particles.position();
   bytes += writeVectors(file, "/fluid/position_earth", fluid, [&](std::size_t i) { return pose.toEarth(x[i]); });
   if (m_fields.velocity)

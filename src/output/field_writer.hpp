@@ -22,6 +22,7 @@
 #include "particles/particle_set.hpp"
 
 #include <string>
+#include <vector>
 
 namespace mps {
 
@@ -61,10 +62,13 @@ public:
 
 private:
   void writeWalls(const ParticleSet &particles, long step);
-  /// Each adds this rank's bytes written to `bytes`.
-  void writeFluid(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
-  void writeWallState(class Hdf5File &file, const ParticleSet &particles, double &bytes) const;
-  void writeEarthFrame(class Hdf5File &file, const ParticleSet &particles, const TankPose &pose, double &bytes) const;
+  /// Each writes the listed owned particles (local indices) and adds this rank's bytes to `bytes`.
+  void writeFluid(class Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &fluid,
+                  double &bytes) const;
+  void writeWallState(class Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &wall,
+                      double &bytes) const;
+  void writeEarthFrame(class Hdf5File &file, const ParticleSet &particles, const std::vector<std::size_t> &fluid,
+                       const std::vector<std::size_t> &wall, const TankPose &pose, double &bytes) const;
 
   std::string m_dir;
   FieldSelection m_fields;
