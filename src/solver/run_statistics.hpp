@@ -44,6 +44,11 @@ struct RunStatistics {
 
   void add(const StepFigures &step, double courant);
   double kspIterationsMean() const { return steps > 0 ? ksp_iterations_sum / steps : 0.0; }
+  /// The smallest n*/n0 off the free surface over the steps; NaN when no step had such fluid.
+  double minDensityRatio() const {
+    return min_density_ratio < std::numeric_limits<double>::max() ? min_density_ratio
+                                                                   : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 } // namespace mps

@@ -25,7 +25,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace mps {
@@ -345,10 +344,7 @@ std::string summaryText(const CaseConfig &config, const Communicator &comm, cons
   s["ppe_floating_rows"] = stats.floating_rows;
   s["max_velocity"] = stats.max_velocity;
   s["max_courant"] = stats.max_courant;
-  // no fluid off the free surface in any step: no minimum (NaN, written as null)
-  s["min_number_density_ratio"] = stats.min_density_ratio < std::numeric_limits<double>::max()
-                                      ? stats.min_density_ratio
-                                      : std::numeric_limits<double>::quiet_NaN();
+  s["min_number_density_ratio"] = stats.minDensityRatio(); // NaN (none) is written as null
   s["max_number_density_ratio"] = stats.max_density_ratio;
   s["mean_number_density_ratio_first_step"] = stats.first_mean_density_ratio;
   s["mean_number_density_ratio_last_step"] = stats.last_mean_density_ratio;
