@@ -6,7 +6,7 @@ was written in (output.frame: the earth frame by default, so the tank stands whe
 
 Run it with any python3 that can import ParaView (Debian's python3-paraview; pvpython too): without a
 display it starts itself again under `xvfb-run -a`. --time picks the output nearest T (default: the
-last); --png defaults to OUTPUT_DIR/snapshot_<step>.png. The camera looks along +y at the x-z plane
+last); --png defaults to OUTPUT_DIR/snapshot_<time>s.png. The camera looks along +y at the x-z plane
 (the plane of a 2D run, and the plane of most sloshing motions), slightly from above in 3D.
 """
 import argparse
@@ -20,7 +20,7 @@ def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", help="an output folder holding fields.xmf")
     ap.add_argument("--time", type=float, help="the output time to draw, s (default: the last)")
-    ap.add_argument("--png", help="the PNG to write (default: RUN/snapshot_<step>.png)")
+    ap.add_argument("--png", help="the PNG to write (default: RUN/snapshot_<time>s.png)")
     ap.add_argument("--size", type=int, nargs=2, default=[1280, 720], metavar=("W", "H"))
     ap.add_argument("--range", type=float, nargs=2, metavar=("PMIN", "PMAX"),
                     help="pressure colour range, Pa (default: the fluid's range at that time)")

@@ -157,7 +157,7 @@ Vec3 MpsOperators::pressureGradient(const std::vector<Vec3> &x, const std::vecto
       const double r = std::sqrt(r2);
       const double w = m_wg(r) / r2;
       relative += ((pj - p[i]) * w) * rij;
-      if (minimum) repelling += ((split ? m_wr(r) / r2 : w)) * rij; // m_wr(r) = 0 beyond its radius
+      if (minimum) repelling += (split ? m_wr(r) / r2 : w) * rij; // m_wr(r) = 0 beyond its radius
       const Vec3 wr = w * rij;
       moment_xx += wr[0] * rij[0];
       moment_xy += wr[0] * rij[1];
